@@ -1,0 +1,27 @@
+// Helpers shared by the launchers in nn/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "runtime/context.h"
+#include "runtime/error.h"
+#include "runtime/graph.h"
+
+namespace ptn::nn {
+
+// Throws unless `view` holds at least `count` floats.
+inline void check_floats(const char* op, const char* arg, const rt::BufferView& view, std::uint64_t count) {
+  if (view.size < count * sizeof(float))
+    throw rt::Error(std::string(op) + ": " + arg + " holds " + std::to_string(view.size / sizeof(float)) +
+                    " floats, " + std::to_string(count) + " needed");
+}
+
+// One invocation per element: 64 wide, or the device's maximum if smaller.
+inline rt::KernelSpec elementwise_spec(const rt::Context& context) {
+  rt::KernelSpec spec;
+  spec.workgroup = {std::min<std::uint32_t>(64, context.limits().max_workgroup_invocations), 1, 1};
+  return spec;
+}
+
+}  // namespace ptn::nn

@@ -1,0 +1,310 @@
+#include "runtime/graph.h"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+#include "runtime/context.h"
+#include "runtime/dispatch_split.h"
+#include "runtime/error.h"
+#include "shaders/push_types.h"
+
+namespace ptn::rt {
+namespace {
+
+VkPipelineStageFlags stage_of(bool dispatch) {
+  return dispatch ? VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_TRANSFER_BIT;
+}
+
+const char* access_name(Access a) {
+  return a == Access::Read ? "in()" : a == Access::Write ? "out()" : "inout()";
+}
+
+}  // namespace
+
+Graph::Graph(Context& context, GraphOptions options) : context_(context), options_(options) {
+  const DeviceInfo& info = context.info();
+  if (info.timestamp_valid_bits == 0 || info.timestamp_period_ns <= 0) options_.profile = false;
+}
+
+Graph::~Graph() {
+  if (in_flight_) {
+    try {
+      wait();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "warning: %s\n", e.what());
+    }
+  }
+  release();
+}
+
+void Graph::release() {
+  VkDevice d = context_.device();
+  if (fence_) vkDestroyFence(d, fence_, nullptr);
+  if (queries_) vkDestroyQueryPool(d, queries_, nullptr);
+  if (descriptor_pool_) vkDestroyDescriptorPool(d, descriptor_pool_, nullptr);
+  if (pool_) vkDestroyCommandPool(d, pool_, nullptr);
+  fence_ = VK_NULL_HANDLE;
+  queries_ = VK_NULL_HANDLE;
+  descriptor_pool_ = VK_NULL_HANDLE;
+  pool_ = VK_NULL_HANDLE;
+}
+
+void Graph::check_not_recorded() const {
+  if (recorded_) throw Error("the graph is already recorded; build a new graph to add nodes");
+}
+
+void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> groups, std::vector<Arg> args,
+                           const void* push, std::size_t push_size, Work work, std::string name) {
+  check_not_recorded();
+  const Limits& limits = context_.limits();
+  const std::string who = "kernel '" + kernel.name() + "'";
+  if (push_size != kernel.push_size())
+    throw Error(who + ": push constants of " + std::to_string(push_size) + " bytes given, the shader declares " +
+                std::to_string(kernel.push_size()));
+  const auto& bindings = kernel.interface().bindings;
+  if (args.size() != bindings.size())
+    throw Error(who + ": " + std::to_string(args.size()) + " buffers given, the shader binds " +
+                std::to_string(bindings.size()));
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const Arg& a = args[i];
+    const BindingInfo& b = bindings[i];
+    const std::string where = who + " binding " + std::to_string(i) + " (" + b.name + ")";
+    if (!a.view.buffer) throw Error(where + ": no buffer");
+    const Access declared = !b.writable ? Access::Read : !b.readable ? Access::Write : Access::ReadWrite;
+    const bool ok = declared == Access::ReadWrite ? writes(a.access) : a.access == declared;
+    if (!ok)
+      throw Error(where + ": passed as " + access_name(a.access) + " but the shader declares it " +
+                  (declared == Access::Read ? "readonly" : declared == Access::Write ? "writeonly" : "read-write"));
+    if (a.view.size > limits.max_storage_buffer_range)
+      throw Error(where + ": a view of " + std::to_string(a.view.size) + " bytes exceeds the device's storage buffer range of " +
+                  std::to_string(limits.max_storage_buffer_range) + " bytes (maxStorageBufferRange); split the tensor");
+    if (a.view.offset % limits.min_storage_buffer_offset_alignment)
+      throw Error(where + ": offset " + std::to_string(a.view.offset) + " is not a multiple of " +
+                  std::to_string(limits.min_storage_buffer_offset_alignment) + " (minStorageBufferOffsetAlignment)");
+  }
+  Node n{Kind::Dispatch, name.empty() ? kernel.name() : std::move(name)};
+  n.kernel = &kernel;
+  n.groups = groups;
+  n.args = std::move(args);
+  n.push.resize(push_size);
+  if (push_size) std::memcpy(n.push.data(), push, push_size);
+  n.work = work;
+  nodes_.push_back(std::move(n));
+}
+
+void Graph::copy(BufferView src, BufferView dst, std::string name) {
+  check_not_recorded();
+  if (!src.buffer || !dst.buffer || src.size != dst.size)
+    throw Error("copy '" + name + "': source and destination must be views of the same size");
+  Node n{Kind::Copy, std::move(name)};
+  n.args = {in(src), out(dst)};
+  n.work.bytes = 2.0 * static_cast<double>(src.size);
+  nodes_.push_back(std::move(n));
+}
+
+void Graph::fill(BufferView dst, std::uint32_t word, std::string name) {
+  check_not_recorded();
+  if (!dst.buffer || dst.size % 4 || dst.offset % 4)
+    throw Error("fill '" + name + "': the view's offset and size must be multiples of 4");
+  Node n{Kind::Fill, std::move(name)};
+  n.args = {out(dst)};
+  n.fill_word = word;
+  n.work.bytes = static_cast<double>(dst.size);
+  nodes_.push_back(std::move(n));
+}
+
+std::vector<BufferUse> Graph::uses(const Node& node) const {
+  std::vector<BufferUse> out;
+  for (const Arg& a : node.args)
+    out.push_back({a.view.buffer->id(), a.view.offset, a.view.offset + a.view.size, a.access,
+                   stage_of(node.kind == Kind::Dispatch)});
+  return out;
+}
+
+void Graph::record() {
+  if (recorded_) return;
+  VkDevice d = context_.device();
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.queueFamilyIndex = context_.queue_family();
+  check(vkCreateCommandPool(d, &pool_info, nullptr, &pool_), "vkCreateCommandPool");
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  check(vkAllocateCommandBuffers(d, &alloc, &cmd_), "vkAllocateCommandBuffers");
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  check(vkCreateFence(d, &fence_info, nullptr, &fence_), "vkCreateFence");
+
+  // One descriptor set per launch, written once: replays reuse them.
+  std::uint32_t sets = 0, storage = 0, uniform = 0;
+  VkPipelineStageFlags all_stages = 0;
+  for (const Node& n : nodes_) {
+    all_stages |= stage_of(n.kind == Kind::Dispatch);
+    if (n.kind != Kind::Dispatch) continue;
+    ++sets;
+    for (const auto& b : n.kernel->interface().bindings) ++(b.uniform ? uniform : storage);
+  }
+  std::vector<VkDescriptorSet> descriptor_sets;
+  if (sets) {
+    std::vector<VkDescriptorPoolSize> sizes;
+    if (storage) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage});
+    if (uniform) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniform});
+    VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    dp.maxSets = sets;
+    dp.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+    dp.pPoolSizes = sizes.data();
+    check(vkCreateDescriptorPool(d, &dp, nullptr, &descriptor_pool_), "vkCreateDescriptorPool");
+  }
+  for (const Node& n : nodes_) {
+    if (n.kind != Kind::Dispatch) {
+      descriptor_sets.push_back(VK_NULL_HANDLE);
+      continue;
+    }
+    VkDescriptorSetLayout layout = n.kernel->set_layout();
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = descriptor_pool_;
+    ai.descriptorSetCount = 1;
+    ai.pSetLayouts = &layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    check(vkAllocateDescriptorSets(d, &ai, &set), "vkAllocateDescriptorSets");
+    std::vector<VkDescriptorBufferInfo> infos;
+    for (const Arg& a : n.args) infos.push_back({a.view.buffer->handle(), a.view.offset, a.view.size});
+    std::vector<VkWriteDescriptorSet> writes_;
+    const auto& bindings = n.kernel->interface().bindings;
+    for (std::uint32_t i = 0; i < infos.size(); ++i) {
+      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      w.dstSet = set;
+      w.dstBinding = i;
+      w.descriptorCount = 1;
+      w.descriptorType = bindings[i].uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      w.pBufferInfo = &infos[i];
+      writes_.push_back(w);
+    }
+    vkUpdateDescriptorSets(d, static_cast<std::uint32_t>(writes_.size()), writes_.data(), 0, nullptr);
+    descriptor_sets.push_back(set);
+  }
+
+  if (options_.profile && !nodes_.empty()) {
+    VkQueryPoolCreateInfo qi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qi.queryCount = static_cast<std::uint32_t>(2 * nodes_.size());
+    check(vkCreateQueryPool(d, &qi, nullptr, &queries_), "vkCreateQueryPool");
+  }
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  check(vkBeginCommandBuffer(cmd_, &begin), "vkBeginCommandBuffer");
+  // Reset inside the command buffer, so every replay starts with fresh queries.
+  if (queries_) vkCmdResetQueryPool(cmd_, queries_, 0, static_cast<std::uint32_t>(2 * nodes_.size()));
+  HazardTracker tracker(all_stages);
+  VkPipelineStageFlags host_visible_writes = 0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    const std::vector<BufferUse> u = uses(n);
+    const Barrier b = tracker.add(u);
+    if (b.needed()) {
+      ++barrier_count_;
+      if (!b.src_access) ++execution_barrier_count_;
+      if (options_.barriers) {
+        VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        mb.srcAccessMask = b.src_access;
+        mb.dstAccessMask = b.dst_access;
+        vkCmdPipelineBarrier(cmd_, b.src_stages, b.dst_stages, 0, b.src_access ? 1 : 0, &mb, 0, nullptr, 0, nullptr);
+      }
+    }
+    for (const Arg& a : n.args)
+      if (writes(a.access) && a.view.buffer->mapped()) host_visible_writes |= stage_of(n.kind == Kind::Dispatch);
+    const auto q = static_cast<std::uint32_t>(2 * i);
+    if (queries_) vkCmdWriteTimestamp(cmd_, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, q);
+    record_node(cmd_, n, descriptor_sets[i]);
+    if (queries_) vkCmdWriteTimestamp(cmd_, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, q + 1);
+  }
+  // Make device writes to mapped memory visible to the host once the fence signals.
+  if (host_visible_writes) {
+    VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    mb.srcAccessMask = write_access(host_visible_writes);
+    mb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd_, host_visible_writes, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &mb, 0, nullptr, 0, nullptr);
+  }
+  check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+  recorded_ = true;
+}
+
+void Graph::record_node(VkCommandBuffer cmd, const Node& n, VkDescriptorSet set) {
+  switch (n.kind) {
+    case Kind::Copy: {
+      const BufferView& s = n.args[0].view;
+      const BufferView& t = n.args[1].view;
+      const VkBufferCopy region{s.offset, t.offset, s.size};
+      vkCmdCopyBuffer(cmd, s.buffer->handle(), t.buffer->handle(), 1, &region);
+      return;
+    }
+    case Kind::Fill: {
+      const BufferView& t = n.args[0].view;
+      vkCmdFillBuffer(cmd, t.buffer->handle(), t.offset, t.size, n.fill_word);
+      return;
+    }
+    case Kind::Dispatch:
+      break;
+  }
+  const Kernel& k = *n.kernel;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.layout(), 0, 1, &set, 0, nullptr);
+  if (!n.push.empty())
+    vkCmdPushConstants(cmd, k.layout(), VK_SHADER_STAGE_COMPUTE_BIT, Kernel::kDispatchBaseSize,
+                       static_cast<std::uint32_t>(n.push.size()), n.push.data());
+  for (const DispatchPart& part : split_dispatch(n.groups, context_.limits().max_workgroup_count)) {
+    const shader::DispatchBase base{part.base[0], part.base[1], part.base[2], 0};
+    vkCmdPushConstants(cmd, k.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof base, &base);
+    vkCmdDispatch(cmd, part.count[0], part.count[1], part.count[2]);
+  }
+}
+
+void Graph::submit() {
+  if (in_flight_) wait();
+  record();
+  check(vkResetFences(context_.device(), 1, &fence_), "vkResetFences");
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd_;
+  check(vkQueueSubmit(context_.queue(), 1, &submit, fence_), "vkQueueSubmit");
+  in_flight_ = true;
+}
+
+void Graph::wait() {
+  if (!in_flight_) return;
+  in_flight_ = false;
+  context_.wait(fence_, "a command graph");
+  if (!queries_) return;
+  std::vector<std::uint64_t> ticks(2 * nodes_.size());
+  check(vkGetQueryPoolResults(context_.device(), queries_, 0, static_cast<std::uint32_t>(ticks.size()),
+                              ticks.size() * sizeof(std::uint64_t), ticks.data(), sizeof(std::uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
+        "vkGetQueryPoolResults");
+  const std::uint32_t bits = context_.info().timestamp_valid_bits;
+  const std::uint64_t mask = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+  const double period = context_.info().timestamp_period_ns;
+  profile_.clear();
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const std::uint64_t t = ((ticks[2 * i + 1] & mask) - (ticks[2 * i] & mask)) & mask;
+    profile_.push_back({nodes_[i].name, static_cast<double>(t) * period * 1e-6, nodes_[i].work});
+  }
+}
+
+std::string Graph::profile_report() const {
+  std::ostringstream s;
+  char line[160];
+  double total = 0;
+  for (const NodeProfile& p : profile_) {
+    total += p.ms;
+    int n = std::snprintf(line, sizeof line, "%-28s %10.3f ms", p.name.c_str(), p.ms);
+    if (p.work.flops > 0) n += std::snprintf(line + n, sizeof line - n, "  %9.2f GFLOP/s", p.gflops());
+    if (p.work.bytes > 0) std::snprintf(line + n, sizeof line - n, "  %9.2f GB/s", p.gbytes_per_s());
+    s << line << "\n";
+  }
+  std::snprintf(line, sizeof line, "%-28s %10.3f ms", "total", total);
+  s << line << "\n";
+  return s.str();
+}
+
+}  // namespace ptn::rt
