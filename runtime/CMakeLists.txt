@@ -11,6 +11,7 @@ add_library(ptn_runtime STATIC
   instance.cpp
   kernel.cpp
   limits.cpp
+  loader.cpp
   spirv_reflect.cpp)
 target_include_directories(ptn_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ptn_runtime PUBLIC volk PRIVATE ptn_warnings)

@@ -1,6 +1,7 @@
 #include "runtime/allocator.h"
 
 #include <algorithm>
+#include <climits>
 
 #include "runtime/error.h"
 
@@ -13,7 +14,7 @@ VkDeviceSize align_up(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a *
 
 }  // namespace
 
-Allocator::Allocator(VkDevice device, const DeviceInfo& info, VkDeviceSize block_size)
+Allocator::Allocator(VkDevice device, const DeviceInfo& info, bool map_device_memory, VkDeviceSize block_size)
     : device_(device), block_size_(block_size), max_allocation_size_(info.limits.max_memory_allocation_size) {
   vkGetPhysicalDeviceMemoryProperties(info.handle, &props_);
   // Map device memory directly only where a host-visible device-local type sits on
@@ -26,7 +27,7 @@ Allocator::Allocator(VkDevice device, const DeviceInfo& info, VkDeviceSize block
     const auto& type = props_.memoryTypes[t];
     if ((type.propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) && (type.propertyFlags & kHost) == kHost &&
         props_.memoryHeaps[type.heapIndex].size == largest)
-      uma_ = true;
+      uma_ = map_device_memory;
   }
 }
 
@@ -52,11 +53,14 @@ std::uint32_t Allocator::pick_type(std::uint32_t type_bits, MemoryKind kind) con
       break;
   }
   std::uint32_t best = UINT32_MAX;
-  int best_score = -1;
+  int best_score = INT_MIN;
   for (std::uint32_t t = 0; t < props_.memoryTypeCount; ++t) {
     const VkMemoryPropertyFlags f = props_.memoryTypes[t].propertyFlags;
     if (!(type_bits & (1u << t)) || (f & required) != required) continue;
-    const int score = __builtin_popcount(f & preferred) * 2 - ((kind != MemoryKind::Device && (f & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) ? 1 : 0);
+    // Staging prefers host memory; unmapped device buffers prefer types the host cannot see.
+    const bool off_side = kind == MemoryKind::Device ? (!uma_ && (f & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT))
+                                                     : (f & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) != 0;
+    const int score = __builtin_popcount(f & preferred) * 2 - (off_side ? 1 : 0);
     if (score > best_score) best = t, best_score = score;
   }
   if (best == UINT32_MAX) throw Error("the device has no memory type usable for buffers of this kind");
@@ -65,19 +69,15 @@ std::uint32_t Allocator::pick_type(std::uint32_t type_bits, MemoryKind kind) con
 
 std::uint32_t Allocator::new_block(std::uint32_t type, VkDeviceSize size, bool dedicated) {
   const auto& heap = props_.memoryHeaps[props_.memoryTypes[type].heapIndex];
-  const MemoryUsage u = usage();
-  const std::string amounts = "asked for " + format_bytes(static_cast<double>(size)) + ", heap holds " +
-                              format_bytes(static_cast<double>(heap.size)) + ", this process has " +
-                              format_bytes(static_cast<double>(u.reserved)) + " reserved";
   if (size > heap.size || (max_allocation_size_ && size > max_allocation_size_))
-    throw OutOfMemoryError("out of device memory: " + amounts + " (use a smaller batch or model)");
+    throw OutOfMemoryError(out_of_memory_message(size));
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
   info.memoryTypeIndex = type;
   Block block;
   const VkResult r = vkAllocateMemory(device_, &info, nullptr, &block.memory);
   if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
-    throw OutOfMemoryError("out of device memory: " + amounts + " (use a smaller batch or model)");
+    throw OutOfMemoryError(out_of_memory_message(size));
   check(r, "vkAllocateMemory");
   block.size = size;
   block.type = type;
@@ -114,7 +114,9 @@ Allocation Allocator::allocate(const VkMemoryRequirements& req, MemoryKind kind)
       if (head) b.free[head_offset] = head;
       if (tail) b.free[start + size] = tail;
       in_use_ += size;
-      return Allocation{b.memory, start, size, b.mapped ? b.mapped + start : nullptr, bi};
+      // Device buffers are host-accessible only on UMA devices where mapping is allowed.
+      const bool host = b.mapped && (kind != MemoryKind::Device || uma_);
+      return Allocation{b.memory, start, size, host ? b.mapped + start : nullptr, bi};
     }
     return std::nullopt;
   };
@@ -150,6 +152,14 @@ void Allocator::free(const Allocation& a) {
       b.free.erase(it);
     }
   }
+}
+
+std::string Allocator::out_of_memory_message(std::uint64_t size) const {
+  std::uint64_t largest = 0;
+  for (std::uint32_t h = 0; h < props_.memoryHeapCount; ++h) largest = std::max(largest, props_.memoryHeaps[h].size);
+  return "out of device memory: asked for " + format_bytes(static_cast<double>(size)) + ", the largest heap holds " +
+         format_bytes(static_cast<double>(largest)) + ", this process has " +
+         format_bytes(static_cast<double>(usage().reserved)) + " reserved (use a smaller batch or model)";
 }
 
 MemoryUsage Allocator::usage() const {

@@ -37,7 +37,10 @@ struct MemoryUsage {
 
 class Allocator {
  public:
-  Allocator(VkDevice device, const DeviceInfo& info, VkDeviceSize block_size = VkDeviceSize{64} << 20);
+  // `map_device_memory` false keeps Device buffers off host-visible types, so
+  // that a UMA device (lavapipe) exercises the staging path as a GPU would.
+  Allocator(VkDevice device, const DeviceInfo& info, bool map_device_memory = true,
+            VkDeviceSize block_size = VkDeviceSize{64} << 20);
   ~Allocator();
   Allocator(const Allocator&) = delete;
   Allocator& operator=(const Allocator&) = delete;
@@ -47,6 +50,8 @@ class Allocator {
   void free(const Allocation& allocation);
 
   MemoryUsage usage() const;
+  // "out of device memory: asked for ..., the largest heap holds ..., ... reserved".
+  std::string out_of_memory_message(std::uint64_t size) const;
   // True when Device memory is host-visible, so uploads and downloads skip staging.
   bool device_memory_is_mapped() const;
 

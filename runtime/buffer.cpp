@@ -18,7 +18,10 @@ Buffer::Buffer(Context& context, VkDeviceSize size, MemoryKind kind, std::string
   info.size = size;
   info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  check(vkCreateBuffer(context.device(), &info, nullptr, &buffer_), "vkCreateBuffer (" + name_ + ")");
+  const VkResult r = vkCreateBuffer(context.device(), &info, nullptr, &buffer_);
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw OutOfMemoryError("buffer '" + name_ + "': " + context.allocator().out_of_memory_message(size));
+  check(r, "vkCreateBuffer (" + name_ + ")");
   try {
     VkMemoryRequirements req{};
     vkGetBufferMemoryRequirements(context.device(), buffer_, &req);

@@ -70,7 +70,7 @@ Context::Context(ContextOptions options) {
     cache_info.initialDataSize = 0;  // unreadable cache file: start empty
     check(vkCreatePipelineCache(device_, &cache_info, nullptr, &pipeline_cache_), "vkCreatePipelineCache");
   }
-  allocator_ = std::make_unique<Allocator>(device_, info_);
+  allocator_ = std::make_unique<Allocator>(device_, info_, options.map_device_memory);
 }
 
 Context::~Context() {

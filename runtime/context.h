@@ -25,6 +25,8 @@ struct ContextOptions {
   bool validation = false;
   // Lowered limits for testing; PTN_LIMITS (see LimitOverrides::parse) adds to them.
   LimitOverrides limits;
+  // Map host-visible device memory directly (UMA); false forces staging copies, for tests.
+  bool map_device_memory = true;
   // Pipeline cache file, loaded at start and saved at exit; empty reads PTN_PIPELINE_CACHE.
   std::string pipeline_cache_path;
 };

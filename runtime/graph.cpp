@@ -204,7 +204,6 @@ void Graph::record() {
     const Barrier b = tracker.add(u);
     if (b.needed()) {
       ++barrier_count_;
-      if (!b.src_access) ++execution_barrier_count_;
       if (options_.barriers) {
         VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         mb.srcAccessMask = b.src_access;

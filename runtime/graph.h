@@ -85,10 +85,8 @@ class Graph {
 
   Context& context() const { return context_; }
   std::size_t node_count() const { return nodes_.size(); }
-  // Barriers recorded between nodes (the final one to the host not counted), and
-  // how many of them were execution-only (write-after-read).
+  // Barriers recorded between nodes (the final one to the host not counted).
   std::size_t barrier_count() const { return barrier_count_; }
-  std::size_t execution_barrier_count() const { return execution_barrier_count_; }
   // Per-node times of the last completed replay; empty when profiling is off or unsupported.
   const std::vector<NodeProfile>& profile() const { return profile_; }
   // A table of the profile, one node per line.
@@ -116,7 +114,7 @@ class Graph {
   GraphOptions options_;
   std::vector<Node> nodes_;
   bool recorded_ = false, in_flight_ = false;
-  std::size_t barrier_count_ = 0, execution_barrier_count_ = 0;
+  std::size_t barrier_count_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;

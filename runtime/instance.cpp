@@ -8,12 +8,16 @@
 #include <utility>
 
 #include "runtime/error.h"
+#include "runtime/loader.h"
 
 namespace ptn::rt {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 constexpr const char* kPortabilityEnumeration = "VK_KHR_portability_enumeration";
+constexpr const char* kNoDevice =
+    "no Vulkan device found: install mesa-vulkan-drivers (the CPU device) or your GPU's driver, "
+    "and check that VK_ICD_FILENAMES / VK_DRIVER_FILES do not hide it";
 
 std::vector<std::string> instance_extensions() {
   std::uint32_t n = 0;
@@ -55,10 +59,7 @@ bool env_flag(const char* name) {
 
 Instance::Instance(InstanceOptions options)
     : validation_(options.validation || env_flag("PTN_VALIDATION")), print_messages_(options.print_messages) {
-  if (volkInitialize() != VK_SUCCESS)
-    throw Error(
-        "the Vulkan loader (libvulkan.so.1) was not found: install libvulkan1 and a driver "
-        "(mesa-vulkan-drivers gives the CPU device)");
+  load_vulkan();
   const std::uint32_t loader_version = volkGetInstanceVersion();
   if (loader_version < VK_API_VERSION_1_1)
     throw Error("the Vulkan loader supports only Vulkan 1.0; Vulkan 1.1 or newer is needed (update libvulkan1)");
@@ -110,7 +111,9 @@ Instance::Instance(InstanceOptions options)
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
-  check(vkCreateInstance(&info, nullptr, &instance_), "vkCreateInstance");
+  const VkResult created = vkCreateInstance(&info, nullptr, &instance_);
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER) throw Error(kNoDevice);  // the loader found no usable driver
+  check(created, "vkCreateInstance");
   // Device-level entry points go through the loader's trampolines, so several
   // instances and devices can live side by side.
   volkLoadInstance(instance_);
@@ -122,9 +125,7 @@ Instance::Instance(InstanceOptions options)
     std::uint32_t n = 0;
     const VkResult r = vkEnumeratePhysicalDevices(instance_, &n, nullptr);
     if (r == VK_ERROR_INITIALIZATION_FAILED || (r == VK_SUCCESS && n == 0))
-      throw Error(
-          "no Vulkan device found: install mesa-vulkan-drivers (the CPU device) or your GPU's driver, "
-          "and check that VK_ICD_FILENAMES / VK_DRIVER_FILES do not hide it");
+      throw Error(kNoDevice);
     check(r, "vkEnumeratePhysicalDevices");
     std::vector<VkPhysicalDevice> handles(n);
     check(vkEnumeratePhysicalDevices(instance_, &n, handles.data()), "vkEnumeratePhysicalDevices");

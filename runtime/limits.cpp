@@ -1,6 +1,7 @@
 #include "runtime/limits.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <sstream>
 
@@ -18,7 +19,7 @@ std::uint64_t parse_size(const std::string& key, const std::string& value) {
   else if (suffix == "M" || suffix == "m") scale = 1ull << 20;
   else if (suffix == "G" || suffix == "g") scale = 1ull << 30;
   else if (!suffix.empty()) end = nullptr;
-  if (value.empty() || end == nullptr || end == value.c_str() || v == 0)
+  if (value.empty() || !std::isdigit(static_cast<unsigned char>(value[0])) || end == nullptr || end == value.c_str() || v == 0)
     throw Error("limit override '" + key + "=" + value + "': expected a positive number, optionally with K, M or G");
   return v * scale;
 }

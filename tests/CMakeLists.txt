@@ -1,1 +1,41 @@
+# GoogleTest suite, run by ctest on whatever device PTN_DEVICE picks (lavapipe in CI),
+# always under the validation layer with synchronization validation.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(ptn_tests
+  buffer_test.cpp
+  errors_test.cpp
+  graph_test.cpp
+  hazards_test.cpp
+  kernel_test.cpp
+  limits_test.cpp
+  reduce_sum_test.cpp)
+target_link_libraries(ptn_tests PRIVATE ptn_nn GTest::gtest_main ptn_warnings)
+gtest_discover_tests(ptn_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "PTN_VALIDATION=1;XDG_RUNTIME_DIR=/tmp" TIMEOUT 300)
+
+# Programs as a user runs them: from any directory, and with clear one-line errors.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+add_test(NAME selfcheck_from_root COMMAND $<TARGET_FILE:ptn-selfcheck> --validation --size 100003 WORKING_DIRECTORY /)
+set_tests_properties(selfcheck_from_root PROPERTIES PASS_REGULAR_EXPRESSION "self-check passed")
+add_test(NAME selfcheck_lowered_limits COMMAND $<TARGET_FILE:ptn-selfcheck> --validation --size 300001
+  --limits workgroup_count=7,invocations=32,shared_memory=1K,storage_buffer_range=2M)
+set_tests_properties(selfcheck_lowered_limits PROPERTIES PASS_REGULAR_EXPRESSION "self-check passed")
+add_test(NAME selfcheck_lists_devices COMMAND $<TARGET_FILE:ptn-selfcheck> --list-devices)
+set_tests_properties(selfcheck_lists_devices PROPERTIES PASS_REGULAR_EXPRESSION "workgroup count.*storage buffer range")
+# A libvulkan.so.1 without entry points, found first through LD_LIBRARY_PATH.
+add_library(fake_vulkan_loader SHARED fake_loader/fake_loader.c)
+set_target_properties(fake_vulkan_loader PROPERTIES OUTPUT_NAME vulkan SOVERSION 1
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fake_loader)
+add_test(NAME error_no_loader COMMAND ${expect} "Vulkan loader \\(libvulkan.so.1\\) was not found or is unusable"
+  env LD_LIBRARY_PATH=$<TARGET_FILE_DIR:fake_vulkan_loader> $<TARGET_FILE:ptn-selfcheck>)
+add_test(NAME error_no_device COMMAND ${expect} "no Vulkan device found"
+  env VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json $<TARGET_FILE:ptn-selfcheck>)
+add_test(NAME error_device_not_found COMMAND ${expect} "device 'no-such-gpu' not found; available: 0: "
+  $<TARGET_FILE:ptn-selfcheck> --device no-such-gpu)
+add_test(NAME error_bad_limits COMMAND ${expect} "limit override 'bogus'"
+  $<TARGET_FILE:ptn-selfcheck> --limits bogus=3)
+add_test(NAME error_storage_range COMMAND ${expect} "maxStorageBufferRange"
+  $<TARGET_FILE:ptn-selfcheck> --size 100000 --limits storage_buffer_range=64K)

@@ -1,0 +1,122 @@
+// Kernels: interfaces reflected from SPIR-V, checks of launches against them,
+// the kernel and pipeline caches.
+#include <filesystem>
+
+#include "nn/axpy.h"
+#include "ptn_nn_shaders.h"
+#include "runtime/error.h"
+#include "runtime/spirv_reflect.h"
+#include "shaders/axpy.h"
+#include "vk_test.h"
+
+namespace ptn::test {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rt::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Reflect, AxpyInterface) {
+  const rt::ShaderInterface i = rt::reflect(shaders::axpy.span(), "axpy");
+  ASSERT_EQ(i.bindings.size(), 2u);
+  EXPECT_EQ(i.bindings[0].name, "X");
+  EXPECT_FALSE(i.bindings[0].writable);
+  EXPECT_TRUE(i.bindings[1].writable);
+  EXPECT_TRUE(i.bindings[1].readable);
+  EXPECT_EQ(i.push_constant_size, 16 + sizeof(shader::AxpyPush));
+  EXPECT_EQ(i.spec_ids, (std::set<std::uint32_t>{0, 1, 2}));
+  EXPECT_FALSE(i.uses_subgroup_arithmetic);
+}
+
+TEST(Reflect, FillAndReduceSumInterfaces) {
+  const rt::ShaderInterface f = rt::reflect(shaders::fill.span(), "fill");
+  ASSERT_EQ(f.bindings.size(), 1u);
+  EXPECT_FALSE(f.bindings[0].readable);  // writeonly
+  const rt::ShaderInterface r = rt::reflect(shaders::reduce_sum.span(), "reduce_sum");
+  EXPECT_TRUE(r.uses_subgroup_arithmetic);
+  EXPECT_EQ(r.spec_ids.count(3), 1u);
+}
+
+TEST(Reflect, RejectsWordsThatAreNotSpirv) {
+  const std::uint32_t junk[] = {0xdeadbeef, 1, 2, 3, 4, 5};
+  EXPECT_NE(error_of([&] { rt::reflect(junk, "junk"); }).find("shader 'junk': not SPIR-V"), std::string::npos);
+  std::vector<std::uint32_t> cut(shaders::axpy.words, shaders::axpy.words + shaders::axpy.word_count);
+  cut.resize(cut.size() - 3);
+  EXPECT_NE(error_of([&] { rt::reflect(cut, "cut"); }).find("truncated"), std::string::npos);
+}
+
+TEST_F(VkTest, BadShaderCodeGivesAnErrorNotACrash) {
+  const std::uint32_t junk[] = {0x07230203, 0x00010300, 0, 10, 0, 0x00020011};
+  const rt::ShaderCode code{"broken", junk, 6};
+  EXPECT_THROW(ctx().kernel(code), rt::Error);
+}
+
+TEST_F(VkTest, KernelCacheReturnsOnePipelinePerSpecialization) {
+  rt::KernelSpec a, b;
+  b.workgroup = {32, 1, 1};
+  const rt::Kernel& k1 = ctx().kernel(shaders::axpy, a);
+  const rt::Kernel& k2 = ctx().kernel(shaders::axpy, a);
+  const rt::Kernel& k3 = ctx().kernel(shaders::axpy, b);
+  EXPECT_EQ(&k1, &k2);
+  EXPECT_NE(&k1, &k3);
+  EXPECT_EQ(k3.groups_for({65, 1, 1})[0], 3u);
+}
+
+TEST_F(VkTest, LaunchesAreCheckedAgainstTheShader) {
+  const rt::Kernel& k = ctx().kernel(shaders::axpy);
+  rt::Buffer x = ctx().buffer(256, rt::MemoryKind::Device, "x"), y = ctx().buffer(256, rt::MemoryKind::Device, "y");
+  rt::Graph g(ctx());
+  const shader::AxpyPush push{64, 1.0f};
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::out(x), rt::inout(y)}, push); })
+                .find("binding 0 (X): passed as out() but the shader declares it readonly"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(y)}, push); }).find("read-write"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x)}, push); }).find("1 buffers given, the shader binds 2"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::inout(y)}, 1.0f); })
+                .find("push constants of 4 bytes given, the shader declares 8"),
+            std::string::npos);
+  if (const auto align = ctx().limits().min_storage_buffer_offset_alignment; align >= 8) {
+    EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x.view(align / 2, 64)), rt::inout(y)}, push); })
+                  .find("minStorageBufferOffsetAlignment"),
+              std::string::npos);
+  }
+  EXPECT_NE(error_of([&] { nn::axpy(g, 1.0f, x, y, 65); }).find("axpy: x holds 64 floats, 65 needed"),
+            std::string::npos);
+  EXPECT_EQ(g.node_count(), 0u);
+}
+
+TEST(PipelineCache, IsSavedAndLoadedAgain) {
+  const auto path = std::filesystem::temp_directory_path() / ("ptn_pipeline_cache_" + std::to_string(::getpid()));
+  std::filesystem::remove(path);
+  rt::ContextOptions o;
+  o.validation = true;
+  o.pipeline_cache_path = path.string();
+  {
+    rt::Context ctx(o);
+    ctx.kernel(shaders::axpy);
+  }
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_GT(std::filesystem::file_size(path), 16u);
+  {
+    rt::Context ctx(o);
+    ctx.kernel(shaders::axpy);
+    EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+  }
+  // A corrupt cache file is ignored, not fatal.
+  std::filesystem::resize_file(path, 7);
+  {
+    rt::Context ctx(o);
+    EXPECT_NO_THROW(ctx.kernel(shaders::axpy));
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace ptn::test

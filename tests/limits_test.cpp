@@ -1,0 +1,140 @@
+// Device limits: lowered artificially to prove that dispatches are split and
+// that what cannot be split is rejected with a clear error.
+#include <cstdlib>
+
+#include "nn/axpy.h"
+#include "nn/fill.h"
+#include "nn/reduce_sum.h"
+#include "runtime/dispatch_split.h"
+#include "runtime/error.h"
+#include "ptn_nn_shaders.h"
+#include "vk_test.h"
+
+namespace ptn::test {
+namespace {
+
+rt::ContextOptions lowered(const char* text) {
+  rt::ContextOptions o;
+  o.validation = true;
+  o.limits = rt::LimitOverrides::parse(text);
+  return o;
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rt::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SplitDispatch, PartsCoverEveryGroupOnceWithinTheLimit) {
+  const std::array<std::uint32_t, 3> groups{10, 7, 3}, max{4, 3, 2};
+  std::vector<int> seen(10 * 7 * 3, 0);
+  for (const auto& p : rt::split_dispatch(groups, max)) {
+    for (int d = 0; d < 3; ++d) ASSERT_LE(p.count[d], max[d]);
+    for (std::uint32_t z = 0; z < p.count[2]; ++z)
+      for (std::uint32_t y = 0; y < p.count[1]; ++y)
+        for (std::uint32_t x = 0; x < p.count[0]; ++x)
+          ++seen[((p.base[2] + z) * 7 + p.base[1] + y) * 10 + p.base[0] + x];
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(seen.size()));
+  EXPECT_EQ(rt::split_dispatch(groups, max).size(), 3u * 3u * 2u);
+  EXPECT_EQ(rt::split_dispatch({5, 1, 1}, {65535, 65535, 65535}).size(), 1u);
+  EXPECT_TRUE(rt::split_dispatch({0, 1, 1}, {1, 1, 1}).empty());
+}
+
+// 11 workgroups against a limit of 3: four parts, each element added exactly once.
+TEST(Limits, DispatchIsSplitUnderALoweredWorkgroupCount) {
+  rt::Context ctx(lowered("workgroup_count=3"));
+  ASSERT_EQ(ctx.limits().max_workgroup_count[0], 3u);
+  const std::uint32_t n = 64 * 10 + 5;
+  const auto xs = random_floats(n, 5);
+  rt::Buffer x = ctx.buffer(n * 4, rt::MemoryKind::Device, "x"), y = ctx.buffer(n * 4, rt::MemoryKind::Device, "y");
+  ctx.upload(x, xs);
+  ctx.upload(y, std::vector<float>(n, 0.0f));
+  rt::Graph g(ctx);
+  nn::axpy(g, 1.0f, x, y, n);
+  g.run();
+  EXPECT_EQ(ctx.download<float>(y), xs);
+  EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+}
+
+TEST(Limits, ReductionIsRightUnderSmallDeviceLimits) {
+  rt::Context ctx(lowered("workgroup_count=5,invocations=32,shared_memory=64,storage_buffer_range=1M"));
+  const std::uint32_t n = 100003;
+  const auto xs = random_floats(n, 6, 0.0f, 1.0f);
+  rt::Buffer x = ctx.buffer(n * 4, rt::MemoryKind::Device, "x"), sum = ctx.buffer(4, rt::MemoryKind::Device, "sum");
+  rt::Buffer scratch = ctx.buffer(nn::reduce_sum_scratch_bytes(ctx, n), rt::MemoryKind::Device, "scratch");
+  ctx.upload(x, xs);
+  rt::Graph g(ctx);
+  nn::reduce_sum(g, x, n, scratch, sum);
+  g.run();
+  const double want = nn::reduce_sum_reference(xs);
+  EXPECT_NEAR(ctx.download<float>(sum)[0], want, 1e-5 * want);
+  EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+}
+
+TEST(Limits, ViewLargerThanStorageBufferRangeIsRejected) {
+  rt::Context ctx(lowered("storage_buffer_range=4K"));
+  rt::Buffer x = ctx.buffer(8192, rt::MemoryKind::Device, "x"), y = ctx.buffer(8192, rt::MemoryKind::Device, "y");
+  rt::Graph g(ctx);
+  const std::string msg = error_of([&] { nn::axpy(g, 1.0f, x, y, 2048); });
+  EXPECT_NE(msg.find("kernel 'axpy' binding 0 (X): a view of 8192 bytes exceeds"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("maxStorageBufferRange"), std::string::npos) << msg;
+  EXPECT_NO_THROW(nn::axpy(g, 1.0f, x.view(0, 4096), y.view(4096, 4096), 1024));
+}
+
+TEST(Limits, WorkgroupLargerThanInvocationLimitIsRejected) {
+  rt::Context ctx(lowered("invocations=32"));
+  rt::KernelSpec spec;
+  spec.workgroup = {8, 8, 1};
+  const std::string msg = error_of([&] { ctx.kernel(shaders::axpy, spec); });
+  EXPECT_NE(msg.find("workgroup of 64 invocations exceeds the device's 32 (maxComputeWorkGroupInvocations)"),
+            std::string::npos)
+      << msg;
+  spec.workgroup = {64, 1, 1};
+  EXPECT_NE(error_of([&] { ctx.kernel(shaders::axpy, spec); }).find("maxComputeWorkGroupSize"), std::string::npos);
+  spec.workgroup = {32, 1, 1};
+  EXPECT_NO_THROW(ctx.kernel(shaders::axpy, spec));
+}
+
+TEST(Limits, SharedMemoryBeyondTheLimitIsRejected) {
+  rt::Context ctx(lowered("shared_memory=16"));
+  rt::KernelSpec spec;
+  spec.workgroup = {64, 1, 1};
+  spec.constants = {{3, 8}};
+  spec.shared_memory = 32;
+  const std::string msg = error_of([&] { ctx.kernel(shaders::reduce_sum, spec); });
+  EXPECT_NE(msg.find("maxComputeSharedMemorySize"), std::string::npos) << msg;
+}
+
+TEST(Limits, OverridesOnlyLowerLimits) {
+  rt::Context ctx(lowered("workgroup_count=4000000000"));
+  EXPECT_EQ(ctx.limits().max_workgroup_count, ctx.info().limits.max_workgroup_count);
+}
+
+TEST(Limits, EnvironmentVariableLowersLimits) {
+  ::setenv("PTN_LIMITS", "workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128", 1);
+  rt::Context ctx(rt::ContextOptions{});
+  ::unsetenv("PTN_LIMITS");
+  EXPECT_LE(ctx.limits().max_workgroup_count[0], 65535u);
+  EXPECT_LE(ctx.limits().max_storage_buffer_range, 64u << 20);
+  EXPECT_LE(ctx.limits().max_shared_memory, 16u << 10);
+  EXPECT_LE(ctx.limits().max_workgroup_invocations, 128u);
+}
+
+TEST(Limits, ParseRejectsNonsense) {
+  EXPECT_THROW(rt::LimitOverrides::parse("workgroup_count"), rt::Error);
+  EXPECT_THROW(rt::LimitOverrides::parse("workgroup_count=-1"), rt::Error);
+  EXPECT_THROW(rt::LimitOverrides::parse("workgroup_count=12Q"), rt::Error);
+  EXPECT_THROW(rt::LimitOverrides::parse("colour=3"), rt::Error);
+  const auto o = rt::LimitOverrides::parse("storage_buffer_range=64M,shared_memory=16K");
+  EXPECT_EQ(*o.max_storage_buffer_range, 64u << 20);
+  EXPECT_EQ(*o.max_shared_memory, 16u << 10);
+  EXPECT_FALSE(o.max_workgroup_count.has_value());
+}
+
+}  // namespace
+}  // namespace ptn::test
