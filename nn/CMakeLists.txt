@@ -7,4 +7,4 @@ ptn_embed_shaders(ptn_nn NAMESPACE ptn::shaders SOURCES
   ${PROJECT_SOURCE_DIR}/shaders/axpy.comp
   ${PROJECT_SOURCE_DIR}/shaders/fill.comp
   ${PROJECT_SOURCE_DIR}/shaders/reduce_sum.comp)
-target_link_libraries(ptn_nn PUBLIC ptn_runtime PRIVATE ptn_warnings)
+target_link_libraries(ptn_nn PUBLIC ptn_runtime Eigen3::Eigen PRIVATE ptn_warnings)

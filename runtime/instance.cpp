@@ -1,6 +1,7 @@
 #include "runtime/instance.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -137,9 +138,17 @@ Instance::Instance(InstanceOptions options)
   }
 }
 
+namespace {
+std::atomic<std::size_t> unclaimed_messages{0};
+}
+
+std::size_t Instance::unclaimed_validation_messages() { return unclaimed_messages; }
+
 Instance::~Instance() {
   if (messenger_) vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
-  if (instance_) vkDestroyInstance(instance_, nullptr);
+  if (instance_) vkDestroyInstance(instance_, nullptr);  // may still report, through the create-time messenger
+  std::lock_guard lock(messages_mutex_);
+  unclaimed_messages += messages_.size();
 }
 
 const DeviceInfo& Instance::select(const std::string& selector_arg) const {

@@ -41,6 +41,9 @@ class Instance {
   // Validation warnings and errors received so far; take() clears them.
   std::vector<std::string> validation_messages() const;
   std::vector<std::string> take_validation_messages();
+  // Messages of instances already destroyed that nobody took: a test harness
+  // checks this at exit, so that no message can pass unnoticed.
+  static std::size_t unclaimed_validation_messages();
 
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,

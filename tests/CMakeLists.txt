@@ -10,11 +10,12 @@ add_executable(ptn_tests
   hazards_test.cpp
   kernel_test.cpp
   limits_test.cpp
-  reduce_sum_test.cpp)
-target_link_libraries(ptn_tests PRIVATE ptn_nn GTest::gtest_main ptn_warnings)
+  reduce_sum_test.cpp
+  test_main.cpp)
+target_link_libraries(ptn_tests PRIVATE ptn_nn GTest::gtest ptn_warnings)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "PTN_VALIDATION=1;XDG_RUNTIME_DIR=/tmp" TIMEOUT 300)
+  PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 300)
 
 # Programs as a user runs them: from any directory, and with clear one-line errors.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
