@@ -1,22 +1,10 @@
 // Error paths: each gives one message saying what went wrong and what to do.
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 
-#include "runtime/context.h"
-#include "runtime/error.h"
+#include "vk_test.h"
 
 namespace ptn::test {
 namespace {
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rt::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 // Sets an environment variable for the scope of a test.
 class ScopedEnv {

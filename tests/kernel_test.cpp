@@ -12,15 +12,6 @@
 namespace ptn::test {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rt::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(Reflect, AxpyInterface) {
   const rt::ShaderInterface i = rt::reflect(shaders::axpy.span(), "axpy");
   ASSERT_EQ(i.bindings.size(), 2u);

@@ -20,15 +20,6 @@ rt::ContextOptions lowered(const char* text) {
   return o;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const rt::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 TEST(SplitDispatch, PartsCoverEveryGroupOnceWithinTheLimit) {
   const std::array<std::uint32_t, 3> groups{10, 7, 3}, max{4, 3, 2};
   std::vector<int> seen(10 * 7 * 3, 0);
@@ -63,16 +54,9 @@ TEST(Limits, DispatchIsSplitUnderALoweredWorkgroupCount) {
 
 TEST(Limits, ReductionIsRightUnderSmallDeviceLimits) {
   rt::Context ctx(lowered("workgroup_count=5,invocations=32,shared_memory=64,storage_buffer_range=1M"));
-  const std::uint32_t n = 100003;
-  const auto xs = random_floats(n, 6, 0.0f, 1.0f);
-  rt::Buffer x = ctx.buffer(n * 4, rt::MemoryKind::Device, "x"), sum = ctx.buffer(4, rt::MemoryKind::Device, "sum");
-  rt::Buffer scratch = ctx.buffer(nn::reduce_sum_scratch_bytes(ctx, n), rt::MemoryKind::Device, "scratch");
-  ctx.upload(x, xs);
-  rt::Graph g(ctx);
-  nn::reduce_sum(g, x, n, scratch, sum);
-  g.run();
+  const auto xs = random_floats(100003, 6, 0.0f, 1.0f);
   const double want = nn::reduce_sum_reference(xs);
-  EXPECT_NEAR(ctx.download<float>(sum)[0], want, 1e-5 * want);
+  EXPECT_NEAR(device_sum(ctx, xs), want, 1e-5 * want);
   EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
 }
 

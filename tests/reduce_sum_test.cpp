@@ -7,17 +7,6 @@
 namespace ptn::test {
 namespace {
 
-float device_sum(rt::Context& ctx, const std::vector<float>& xs) {
-  const auto n = static_cast<std::uint32_t>(xs.size());
-  rt::Buffer x = ctx.buffer(n * 4, rt::MemoryKind::Device, "x"), sum = ctx.buffer(4, rt::MemoryKind::Device, "sum");
-  rt::Buffer scratch = ctx.buffer(nn::reduce_sum_scratch_bytes(ctx, n), rt::MemoryKind::Device, "scratch");
-  ctx.upload(x, xs);
-  rt::Graph g(ctx);
-  nn::reduce_sum(g, x, n, scratch, sum);
-  g.run();
-  return ctx.download<float>(sum)[0];
-}
-
 TEST_F(VkTest, ReduceSumMatchesTheReferenceOnAwkwardSizes) {
   for (std::uint32_t n : {1u, 7u, 255u, 256u, 257u, 65537u, (1u << 20) + 3}) {
     const auto xs = random_floats(n, n, 0.0f, 1.0f);  // positive: relative error is meaningful

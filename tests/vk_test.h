@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "nn/reduce_sum.h"
 #include "runtime/context.h"
+#include "runtime/error.h"
+#include "runtime/graph.h"
 
 namespace ptn::test {
 
@@ -42,6 +47,28 @@ inline std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float
   std::vector<float> v(n);
   for (auto& x : v) x = dist(rng);
   return v;
+}
+
+// The message of the rt::Error that f throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const rt::Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Sums xs on the device with reduce_sum, in a graph of its own.
+inline float device_sum(rt::Context& ctx, const std::vector<float>& xs) {
+  const auto n = static_cast<std::uint32_t>(xs.size());
+  rt::Buffer x = ctx.buffer(n * 4, rt::MemoryKind::Device, "x"), sum = ctx.buffer(4, rt::MemoryKind::Device, "sum");
+  rt::Buffer scratch = ctx.buffer(nn::reduce_sum_scratch_bytes(ctx, n), rt::MemoryKind::Device, "scratch");
+  ctx.upload(x, xs);
+  rt::Graph g(ctx);
+  nn::reduce_sum(g, x, n, scratch, sum);
+  g.run();
+  return ctx.download<float>(sum)[0];
 }
 
 }  // namespace ptn::test
