@@ -3,15 +3,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(ptn_tests
-  buffer_test.cpp
-  errors_test.cpp
-  graph_test.cpp
-  hazards_test.cpp
-  kernel_test.cpp
-  limits_test.cpp
-  reduce_sum_test.cpp
-  test_main.cpp)
+# Every tests/*_test.cpp joins the one test binary.
+file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
 target_link_libraries(ptn_tests PRIVATE ptn_nn GTest::gtest ptn_warnings)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
