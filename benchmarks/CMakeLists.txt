@@ -1,1 +1,16 @@
+# Google Benchmark microbenchmarks of the runtime: dispatch and submit overhead,
+# copy bandwidth, host transfers.
+find_package(benchmark REQUIRED)
 
+add_executable(ptn-bench-runtime runtime_bench.cpp)
+ptn_embed_shaders(ptn-bench-runtime NAMESPACE ptn::bench_shaders SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/empty.comp)
+target_link_libraries(ptn-bench-runtime PRIVATE ptn_nn benchmark::benchmark ptn_warnings)
+
+if(PTN_BUILD_TESTS)
+  # Every benchmark, briefly, so that CI notices when one breaks (or skips itself with an
+  # error, such as a queue without timestamps); the figures mean nothing.
+  add_test(NAME bench_runtime_smoke COMMAND ptn-bench-runtime --benchmark_min_time=0.01)
+  set_tests_properties(bench_runtime_smoke PROPERTIES ENVIRONMENT PTN_VALIDATION=0
+                       FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+endif()

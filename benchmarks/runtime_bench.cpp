@@ -1,0 +1,144 @@
+// ptn-bench-runtime: what the runtime's building blocks cost on this machine's device.
+// Device times come from the graph's timestamps (Graph::profile(), ms of the last replay).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+#include "ptn-bench-runtime_shaders.h"
+#include "runtime/context.h"
+#include "runtime/graph.h"
+
+namespace {
+
+namespace rt = ptn::rt;
+using Clock = std::chrono::steady_clock;
+
+// One device for the whole binary; PTN_DEVICE and PTN_VALIDATION apply as everywhere.
+rt::Context& context() {
+  static rt::Context ctx;
+  return ctx;
+}
+
+const rt::Kernel& empty_kernel() { return context().kernel(ptn::bench_shaders::empty); }
+
+// Replays `graph` once and returns its device time in seconds (sum over its nodes),
+// or a negative value, after flagging the benchmark, when the device has no timestamps.
+double device_seconds(rt::Graph& graph, benchmark::State& state) {
+  graph.run();
+  if (graph.profile().empty()) {
+    state.SkipWithError("the device's queue has no timestamps");
+    return -1;
+  }
+  double ms = 0;
+  for (const rt::NodeProfile& p : graph.profile()) ms += p.ms;
+  return ms * 1e-3;
+}
+
+// Host wall time of one replay of `graph`, in seconds.
+double host_seconds(rt::Graph& graph) {
+  const auto start = Clock::now();
+  graph.run();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Every benchmark: 5 repetitions, reported as mean, median, stddev, cv, and min and max.
+// min is the best time; for rate counters (GB_per_s, bytes_per_second) max is the best.
+void repeated(benchmark::internal::Benchmark* b) {
+  b->UseManualTime()->Repetitions(5)->ReportAggregatesOnly(true);
+  b->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+  b->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+}
+
+// Each benchmark replays once untimed first: lavapipe creates queries and the OS maps
+// fresh pages on first use, which would otherwise land in the first repetition.
+
+// Device time of one empty dispatch of one workgroup: the floor under every kernel launch.
+void BM_EmptyDispatch(benchmark::State& state) {
+  rt::Graph graph(context());
+  graph.dispatch(empty_kernel(), {1, 1, 1}, {});
+  graph.run();
+  for (auto _ : state) {
+    const double s = device_seconds(graph, state);
+    if (s < 0) break;
+    state.SetIterationTime(s);
+  }
+}
+BENCHMARK(BM_EmptyDispatch)->Apply(repeated);
+
+// 1000 empty dispatches in one command buffer (no hazards, so no barriers): the cost per launch.
+// Host wall time of the submit + wait, without timestamps, not the sum of node times: on
+// lavapipe a timestamp pair around every node more than doubles the total.
+void BM_Dispatches1000(benchmark::State& state) {
+  constexpr int kDispatches = 1000;
+  rt::Graph graph(context(), {.profile = false});
+  for (int i = 0; i < kDispatches; ++i) graph.dispatch(empty_kernel(), {1, 1, 1}, {});
+  graph.run();
+  double total = 0;
+  for (auto _ : state) {
+    const double s = host_seconds(graph);
+    total += s;
+    state.SetIterationTime(s);
+  }
+  state.counters["us_per_dispatch"] = total * 1e6 / (static_cast<double>(state.iterations()) * kDispatches);
+}
+BENCHMARK(BM_Dispatches1000)->Apply(repeated);
+
+// Host wall time of one submit + fence wait of a one-dispatch graph: the fixed cost of a replay.
+void BM_SubmitWait(benchmark::State& state) {
+  rt::Graph graph(context(), {.profile = false});
+  graph.dispatch(empty_kernel(), {1, 1, 1}, {});
+  graph.run();
+  for (auto _ : state) state.SetIterationTime(host_seconds(graph));
+}
+BENCHMARK(BM_SubmitWait)->Apply(repeated);
+
+// Device time of a buffer-to-buffer copy of N bytes; bytes/s counts read + write, 2N per copy.
+void BM_CopyBandwidth(benchmark::State& state) {
+  const auto bytes = static_cast<VkDeviceSize>(state.range(0));
+  rt::Buffer src = context().buffer(bytes, rt::MemoryKind::Device, "src");
+  rt::Buffer dst = context().buffer(bytes, rt::MemoryKind::Device, "dst");
+  rt::Graph graph(context());
+  graph.copy(src, dst);
+  graph.run();
+  double total = 0;
+  for (auto _ : state) {
+    const double s = device_seconds(graph, state);
+    if (s < 0) break;
+    total += s;
+    state.SetIterationTime(s);
+  }
+  const double moved = 2.0 * static_cast<double>(bytes) * static_cast<double>(state.iterations());
+  state.SetBytesProcessed(static_cast<std::int64_t>(moved));
+  state.counters["GB_per_s"] = total > 0 ? moved * 1e-9 / total : 0;
+}
+BENCHMARK(BM_CopyBandwidth)->Arg(64 << 10)->Arg(1 << 20)->Arg(16 << 20)->Arg(64 << 20)->Apply(repeated);
+
+// Host wall time of Context::upload / download of N bytes (a memcpy where device memory is mapped).
+template <bool kUpload>
+void BM_Transfer(benchmark::State& state) {
+  const auto bytes = static_cast<VkDeviceSize>(state.range(0));
+  rt::Buffer buffer = context().buffer(bytes, rt::MemoryKind::Device, "buffer");
+  std::vector<std::byte> host(bytes, std::byte{1});
+  context().upload(buffer, host.data());
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    if (kUpload)
+      context().upload(buffer, host.data());
+    else
+      context().download(buffer, host.data());
+    state.SetIterationTime(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  state.SetLabel(context().allocator().device_memory_is_mapped() ? "mapped: memcpy" : "staged");
+}
+void BM_Upload(benchmark::State& state) { BM_Transfer<true>(state); }
+void BM_Download(benchmark::State& state) { BM_Transfer<false>(state); }
+BENCHMARK(BM_Upload)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
+BENCHMARK(BM_Download)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
+
+}  // namespace
+
+BENCHMARK_MAIN();
