@@ -165,6 +165,19 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     out.bindings.push_back(b);
   }
   std::sort(out.bindings.begin(), out.bindings.end(), [](auto& a, auto& b) { return a.binding < b.binding; });
+  // Several declarations of one binding (a float[] and a vec4[] view of one buffer) are one binding.
+  std::vector<BindingInfo> merged;
+  for (const BindingInfo& b : out.bindings) {
+    if (merged.empty() || merged.back().binding != b.binding) {
+      merged.push_back(b);
+      continue;
+    }
+    BindingInfo& first = merged.back();
+    if (first.uniform != b.uniform) throw fail("binding " + std::to_string(b.binding) + " is both uniform and storage");
+    first.readable = first.readable || b.readable;
+    first.writable = first.writable || b.writable;
+  }
+  out.bindings = std::move(merged);
   for (std::uint32_t i = 0; i < out.bindings.size(); ++i)
     if (out.bindings[i].binding != i)
       throw fail("bindings must be numbered 0..n-1 without gaps (binding " + std::to_string(out.bindings[i].binding) +
