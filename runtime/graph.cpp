@@ -93,6 +93,11 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
   nodes_.push_back(std::move(n));
 }
 
+BufferView Graph::scratch(VkDeviceSize bytes, std::string name) {
+  scratch_.push_back(std::make_unique<Buffer>(context_, bytes, MemoryKind::Device, std::move(name)));
+  return scratch_.back()->view();
+}
+
 void Graph::copy(BufferView src, BufferView dst, std::string name) {
   check_not_recorded();
   if (!src.buffer || !dst.buffer || src.size != dst.size)

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,8 @@ class Graph {
   }
   void dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> groups, std::vector<Arg> args,
                       const void* push, std::size_t push_size, Work work, std::string name);
+  // A device buffer that lives as long as the graph, for intermediate results.
+  BufferView scratch(VkDeviceSize bytes, std::string name);
   // Copies src to dst (same size), as in an upload from a staging buffer.
   void copy(BufferView src, BufferView dst, std::string name = "copy");
   // Sets every 32-bit word of dst (size a multiple of 4) to `word`.
@@ -113,6 +116,7 @@ class Graph {
   Context& context_;
   GraphOptions options_;
   std::vector<Node> nodes_;
+  std::vector<std::unique_ptr<Buffer>> scratch_;
   bool recorded_ = false, in_flight_ = false;
   std::size_t barrier_count_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;

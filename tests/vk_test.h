@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <random>
@@ -48,6 +49,18 @@ inline std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float
   for (auto& x : v) x = dist(rng);
   return v;
 }
+
+// Relative L2 error of a device result against a double-precision reference.
+inline double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    num += (got.at(i) - want[i]) * (got.at(i) - want[i]);
+    den += want[i] * want[i];
+  }
+  return den > 0 ? std::sqrt(num / den) : std::sqrt(num);
+}
+
+inline std::vector<double> to_double(const std::vector<float>& v) { return {v.begin(), v.end()}; }
 
 // The message of the rt::Error that f throws, or "(no error)".
 inline std::string error_of(const std::function<void()>& f) {

@@ -1,0 +1,144 @@
+#include "nn/conv_gemm.h"
+
+#include <algorithm>
+
+#include "nn/launch.h"
+#include "ptn_nn_shaders.h"
+#include "shaders/conv.h"
+
+namespace ptn::nn {
+namespace {
+
+GemmVariant resolve(const rt::Context& ctx, GemmVariant v) {
+  if (v == GemmVariant::Auto) v = ctx.info().type == "CPU" ? GemmVariant::Lanes : GemmVariant::Tiled;
+  // The tiled core needs 256 invocations and 8 KiB of shared memory.
+  if (v == GemmVariant::Tiled &&
+      (ctx.limits().max_workgroup_invocations < 256 || ctx.limits().max_workgroup_size[0] < 16 ||
+       ctx.limits().max_workgroup_size[1] < 16 || ctx.limits().max_shared_memory < 8192))
+    v = GemmVariant::Lanes;
+  return v;
+}
+
+// Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
+rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v) {
+  rt::KernelSpec spec;
+  if (v == GemmVariant::Tiled) {
+    spec.workgroup = {16, 16, 1};
+    spec.constants = {{3, 1}, {4, 1024}};
+    spec.shared_memory = 2 * 1024 * sizeof(float);
+  } else {
+    spec.workgroup = {std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64), 1, 1};
+    spec.workgroup[0] = std::min(spec.workgroup[0], ctx.limits().max_workgroup_invocations);
+    spec.constants = {{3, 0}, {4, 1}};
+    spec.shared_memory = 2 * sizeof(float);
+  }
+  return spec;
+}
+
+std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n) {
+  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : 8;
+  const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
+  if (gm > UINT32_MAX || gn > UINT32_MAX) throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
+  return {static_cast<std::uint32_t>(gm), static_cast<std::uint32_t>(gn), 1};
+}
+
+shader::ConvPush push_of(const ConvGeometry& g, const ConvOptions& o, std::uint32_t extra_flags) {
+  shader::ConvPush p{};
+  p.batch = g.batch;
+  p.small_c = g.small_c;
+  p.small_d = g.small[0], p.small_h = g.small[1], p.small_w = g.small[2];
+  p.large_c = g.large_c;
+  p.large_d = g.large[0], p.large_h = g.large[1], p.large_w = g.large[2];
+  p.k_d = g.kernel[0], p.k_h = g.kernel[1], p.k_w = g.kernel[2];
+  p.s_d = g.stride[0], p.s_h = g.stride[1], p.s_w = g.stride[2];
+  p.p_d = g.pad[0], p.p_h = g.pad[1], p.p_w = g.pad[2];
+  p.activation = static_cast<std::uint32_t>(o.activation);
+  p.flags = extra_flags | (o.accumulate ? CONV_FLAG_ACCUMULATE : 0u);
+  return p;
+}
+
+// The shaders index with 32-bit integers.
+void check_geometry(const char* op, const ConvGeometry& g) {
+  const double big = std::max({double(g.batch) * g.large_c * double(g.large_size()),
+                               double(g.batch) * g.small_c * double(g.small_size()),
+                               double(g.small_c) * g.large_c * double(g.taps()),
+                               double(g.large_c) * double(g.taps()) * g.batch * double(g.small_size())});
+  if (big >= 4294967296.0) throw rt::Error(std::string(op) + ": tensor too large for 32-bit indexing");
+  for (int d = 0; d < 3; ++d)
+    if (g.stride[d] == 0 || g.kernel[d] == 0) throw rt::Error(std::string(op) + ": kernel size and stride must be positive");
+}
+
+std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.empty() ? fallback : o.name; }
+
+}  // namespace
+
+void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
+                 rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o) {
+  check_geometry("conv_gather", geo);
+  const GemmVariant v = resolve(g.context(), o.variant);
+  const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v));
+  const bool has_bias = bias.buffer != nullptr;
+  const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
+  const double bytes = double(weight.size + large.size + out_small.size);
+  g.dispatch(k, gemm_groups(k, v, geo.small_c, geo.batch * geo.small_size()),
+             {rt::in(weight), rt::in(large), rt::in(has_bias ? bias : weight),
+              o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
+             push, {2.0 * geo.macs(), bytes}, name_or(o, "conv_gather"));
+}
+
+void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView small,
+                  rt::BufferView bias, rt::BufferView out_large, const ConvOptions& o) {
+  check_geometry("conv_scatter", geo);
+  rt::Context& ctx = g.context();
+  const GemmVariant v = resolve(ctx, o.variant);
+  const rt::Kernel& gemm = ctx.kernel(shaders::conv_col, gemm_spec(ctx, v));
+  const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
+  const std::string name = name_or(o, "conv_scatter");
+  // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
+  const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
+                      geo.small == geo.large && bias.buffer == nullptr && o.activation == FusedActivation::None;
+  if (direct) {
+    g.dispatch(gemm, gemm_groups(gemm, v, m, n), {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
+               push_of(geo, o, CONV_FLAG_DIRECT), {2.0 * geo.macs(), double(weight.size + small.size + out_large.size)}, name);
+    return;
+  }
+  const rt::BufferView col = g.scratch(m * n * sizeof(float), name + " columns");
+  ConvOptions col_options = o;
+  col_options.accumulate = false;
+  g.dispatch(gemm, gemm_groups(gemm, v, m, n), {rt::in(weight), rt::in(small), rt::out(col)},
+             push_of(geo, col_options, 0), {2.0 * geo.macs(), double(weight.size + small.size + col.size)}, name + " gemm");
+  const rt::Kernel& col2im = ctx.kernel(shaders::conv_col2im, elementwise_spec(ctx));
+  const bool has_bias = bias.buffer != nullptr;
+  const std::uint64_t elements = geo.batch * geo.large_c * geo.large_size();
+  g.dispatch(col2im, col2im.groups_for({elements, 1, 1}),
+             {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
+             push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u), {0, double(col.size + out_large.size)}, name + " col2im");
+}
+
+void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,
+                      rt::BufferView grad, const ConvOptions& o) {
+  check_geometry("conv_weight_grad", geo);
+  const GemmVariant v = resolve(g.context(), o.variant);
+  const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v));
+  g.dispatch(k, gemm_groups(k, v, geo.small_c, geo.large_c * geo.taps()),
+             {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
+             {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
+}
+
+void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions,
+               rt::BufferView dy, rt::BufferView db, bool accumulate, std::string name) {
+  ConvGeometry geo;
+  geo.batch = batch;
+  geo.small_c = channels;
+  geo.small = {1, 1, static_cast<std::uint32_t>(positions)};
+  check_floats("bias_grad", "dy", dy, batch * channels * positions);
+  check_floats("bias_grad", "db", db, channels);
+  const rt::Kernel& k = g.context().kernel(shaders::bias_grad, elementwise_spec(g.context()));
+  ConvOptions o;
+  o.accumulate = accumulate;
+  g.dispatch(k, k.groups_for({channels, 1, 1}), {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
+             push_of(geo, o, 0), {double(batch) * channels * double(positions), double(dy.size + db.size)},
+             name.empty() ? "bias_grad" : std::move(name));
+}
+
+}  // namespace ptn::nn

@@ -1,0 +1,36 @@
+// Push constants of the convolution kernels (conv_gather, conv_col, conv_col2im,
+// conv_weight_grad, bias_grad), shared by conv2d, conv_transpose3d and linear.
+//
+// Every one of those is written with the geometry of a regular 3-D convolution
+// between a "large" side and a "small" side: large position = small position *
+// stride - pad + tap, per axis. conv2d (depth 1) reads large x and writes small y;
+// conv_transpose3d reads small x and writes large y; linear is 1x1x1 with one
+// position. Weights are [small channels][large channels][kd][kh][kw] in both
+// cases, which is PyTorch's Conv2d [out, in, kh, kw] and ConvTranspose3d
+// [in, out, kd, kh, kw].
+#ifndef PTN_CONV_H
+#define PTN_CONV_H
+#include "push_types.h"
+PTN_SHADER_NAMESPACE_BEGIN
+struct ConvPush {
+  uint batch;
+  uint small_c, small_d, small_h, small_w;
+  uint large_c, large_d, large_h, large_w;
+  uint k_d, k_h, k_w;
+  uint s_d, s_h, s_w;
+  uint p_d, p_h, p_w;
+  uint activation;  // ACTIVATION_* of the output (forward kernels)
+  uint flags;       // CONV_FLAG_*
+};
+PTN_SHADER_NAMESPACE_END
+
+#define CONV_FLAG_BIAS 1u        // add bias[channel of the output]
+#define CONV_FLAG_ACCUMULATE 2u  // add to the output instead of overwriting it
+#define CONV_FLAG_DIRECT 4u      // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
+
+#define ACTIVATION_NONE 0u
+#define ACTIVATION_RELU 1u
+#define ACTIVATION_SIGMOID 2u
+#define ACTIVATION_TANH 3u
+
+#endif

@@ -1,0 +1,46 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// col[(lc, tap)][(b, s)] = sum_sc W[sc][lc][tap] * small[b][sc][s]: the first half of
+// conv2d backward-data and conv_transpose3d forward (conv_col2im sums the taps).
+// With CONV_FLAG_DIRECT (1x1x1 kernel, stride 1, no pad) it writes large[b][lc][s].
+#include "kernel.glsl"
+#include "conv_common.glsl"
+
+layout(binding = 0) readonly buffer Weight { float weight[]; };
+layout(binding = 1) readonly buffer Small { float small[]; };
+layout(binding = 2) buffer Out { float col[]; };
+
+#define GEMM_M (pc.p.large_c * conv_taps())
+#define GEMM_N (pc.p.batch * conv_small_size())
+#define GEMM_K pc.p.small_c
+
+struct GemmCol { uint n; uint small_base; uint direct_base; bool valid; };
+struct GemmK { uint offset; };
+
+GemmCol gemm_col(uint n) {
+  GemmCol c;
+  c.valid = n < GEMM_N;
+  c.n = n;
+  const uint S = conv_small_size(), b = c.valid ? n / S : 0, s = n % S;
+  c.small_base = b * pc.p.small_c * S + s;
+  c.direct_base = b * pc.p.large_c * S + s;
+  return c;
+}
+bool gemm_col_valid(GemmCol c) { return c.valid; }
+GemmK gemm_k(uint k) { return GemmK(k * conv_small_size()); }
+
+float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[k * GEMM_M + m] : 0.0; }
+float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
+
+void gemm_store(uint m, GemmCol c, float acc) {
+  if ((pc.p.flags & CONV_FLAG_DIRECT) == 0) {
+    col[m * GEMM_N + c.n] = acc;
+    return;
+  }
+  const uint i = c.direct_base + m * conv_small_size();
+  col[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? col[i] + acc : acc;
+}
+
+#include "gemm.glsl"
+
+void main() { gemm_main(); }

@@ -1,0 +1,32 @@
+// Index math shared by the convolution kernels (see conv.h for the geometry).
+#include "conv.h"
+
+PTN_PUSH(ConvPush)
+
+uint conv_small_size() { return pc.p.small_d * pc.p.small_h * pc.p.small_w; }
+uint conv_large_size() { return pc.p.large_d * pc.p.large_h * pc.p.large_w; }
+uint conv_taps() { return pc.p.k_d * pc.p.k_h * pc.p.k_w; }
+
+// (d, h, w) of a linear position in a d x h x w grid.
+uvec3 conv_unflatten(uint i, uint h, uint w) { return uvec3(i / (h * w), (i / w) % h, i % w); }
+
+// Large-side coordinates of small position s before adding the tap: s * stride - pad.
+ivec3 conv_origin(uvec3 s) {
+  return ivec3(s) * ivec3(pc.p.s_d, pc.p.s_h, pc.p.s_w) - ivec3(pc.p.p_d, pc.p.p_h, pc.p.p_w);
+}
+
+// Linear large-side index, or -1 outside the large grid.
+int conv_large_index(ivec3 p) {
+  if (any(lessThan(p, ivec3(0))) || any(greaterThanEqual(p, ivec3(pc.p.large_d, pc.p.large_h, pc.p.large_w))))
+    return -1;
+  return (p.x * int(pc.p.large_h) + p.y) * int(pc.p.large_w) + p.z;
+}
+
+float conv_activate(float x) {
+  switch (pc.p.activation) {
+    case ACTIVATION_RELU: return max(x, 0.0);
+    case ACTIVATION_SIGMOID: return 1.0 / (1.0 + exp(-x));
+    case ACTIVATION_TANH: return tanh(x);
+    default: return x;
+  }
+}

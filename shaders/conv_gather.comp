@@ -1,0 +1,52 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// out_small[b][sc][s] = act(bias[sc] + sum_{lc, tap} W[sc][lc][tap] * large[b][lc][s*stride - pad + tap]).
+// conv2d forward, conv_transpose3d backward-data, linear forward.
+#include "kernel.glsl"
+#include "conv_common.glsl"
+
+layout(binding = 0) readonly buffer Weight { float weight[]; };
+layout(binding = 1) readonly buffer Large { float large[]; };
+layout(binding = 2) readonly buffer Bias { float bias[]; };
+layout(binding = 3) buffer Out { float out_small[]; };
+
+#define GEMM_M pc.p.small_c
+#define GEMM_N (pc.p.batch * conv_small_size())
+#define GEMM_K (pc.p.large_c * conv_taps())
+
+struct GemmCol { ivec3 origin; uint large_base; uint out_base; bool valid; };
+struct GemmK { uint channel_offset; ivec3 tap; };
+
+GemmCol gemm_col(uint n) {
+  GemmCol c;
+  c.valid = n < GEMM_N;
+  const uint S = conv_small_size(), b = c.valid ? n / S : 0, s = n % S;
+  c.origin = conv_origin(conv_unflatten(s, pc.p.small_h, pc.p.small_w));
+  c.large_base = b * pc.p.large_c * conv_large_size();
+  c.out_base = b * pc.p.small_c * S + s;
+  return c;
+}
+bool gemm_col_valid(GemmCol c) { return c.valid; }
+
+GemmK gemm_k(uint k) {
+  const uint T = conv_taps();
+  return GemmK((k / T) * conv_large_size(), ivec3(conv_unflatten(k % T, pc.p.k_h, pc.p.k_w)));
+}
+
+float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[m * GEMM_K + k] : 0.0; }
+
+float gemm_b(GemmK k, GemmCol c) {
+  const int i = conv_large_index(c.origin + k.tap);
+  return (c.valid && i >= 0) ? large[c.large_base + k.channel_offset + uint(i)] : 0.0;
+}
+
+void gemm_store(uint m, GemmCol c, float acc) {
+  const uint i = c.out_base + m * conv_small_size();
+  if ((pc.p.flags & CONV_FLAG_BIAS) != 0) acc += bias[m];
+  acc = conv_activate(acc);
+  out_small[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? out_small[i] + acc : acc;
+}
+
+#include "gemm.glsl"
+
+void main() { gemm_main(); }

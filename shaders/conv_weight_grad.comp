@@ -1,0 +1,54 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// dW[sc][lc][tap] (+)= sum_{b, s} small[b][sc][s] * large[b][lc][s*stride - pad + tap]:
+// the weight gradient of conv2d (small = dy, large = x), conv_transpose3d
+// (small = x, large = dy) and linear.
+#include "kernel.glsl"
+#include "conv_common.glsl"
+
+layout(binding = 0) readonly buffer Small { float small[]; };
+layout(binding = 1) readonly buffer Large { float large[]; };
+layout(binding = 2) buffer Grad { float grad[]; };
+
+#define GEMM_M pc.p.small_c
+#define GEMM_N (pc.p.large_c * conv_taps())
+#define GEMM_K (pc.p.batch * conv_small_size())
+
+struct GemmCol { uint n; uint channel_offset; ivec3 tap; bool valid; };
+struct GemmK { uint small_base; uint large_base; ivec3 origin; };
+
+GemmCol gemm_col(uint n) {
+  GemmCol c;
+  c.valid = n < GEMM_N;
+  c.n = n;
+  const uint T = conv_taps();
+  c.channel_offset = (c.valid ? n / T : 0) * conv_large_size();
+  c.tap = ivec3(conv_unflatten(n % T, pc.p.k_h, pc.p.k_w));
+  return c;
+}
+bool gemm_col_valid(GemmCol c) { return c.valid; }
+
+GemmK gemm_k(uint k) {
+  const uint S = conv_small_size(), b = k / S, s = k % S;
+  return GemmK(b * pc.p.small_c * S + s, b * pc.p.large_c * conv_large_size(),
+               conv_origin(conv_unflatten(s, pc.p.small_h, pc.p.small_w)));
+}
+
+float gemm_a(uint m, uint k) {
+  const uint S = conv_small_size();
+  return m < GEMM_M ? small[(k / S) * pc.p.small_c * S + m * S + k % S] : 0.0;
+}
+
+float gemm_b(GemmK k, GemmCol c) {
+  const int i = conv_large_index(k.origin + c.tap);
+  return (c.valid && i >= 0) ? large[k.large_base + c.channel_offset + uint(i)] : 0.0;
+}
+
+void gemm_store(uint m, GemmCol c, float acc) {
+  const uint i = m * GEMM_N + c.n;
+  grad[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? grad[i] + acc : acc;
+}
+
+#include "gemm.glsl"
+
+void main() { gemm_main(); }

@@ -1,0 +1,86 @@
+// Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
+// The including shader defines GEMM_M, GEMM_N, GEMM_K and
+//   struct GemmCol, GemmK;                  what B's index math needs per column / per k
+//   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
+//   float gemm_a(uint m, uint k);           A, zero for m >= GEMM_M
+//   float gemm_b(GemmK k, GemmCol c);       B, zero outside the tensor
+//   void gemm_store(uint m, GemmCol c, float acc);  for m < GEMM_M and valid columns
+//   bool gemm_col_valid(GemmCol c);
+// then calls gemm_main().
+//
+// Two variants, chosen by specialization constant from the device's type:
+// - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
+//   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns, so
+//   B's loads and index math are uniform and every loaded A value feeds 8 FMAs.
+// - kGemmVariant 1, "tiled" (GPUs): 16x16 threads, 64x64 tiles staged through
+//   shared memory 16 k at a time, 4x4 outputs per thread.
+
+layout(constant_id = 3) const uint kGemmVariant = 0;
+layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 1024 for "tiled"
+
+shared float gemm_as[kGemmShared];  // [16 k][64 m]
+shared float gemm_bs[kGemmShared];  // [16 k][64 n]
+
+void gemm_lanes() {
+  const uint m0 = PTN_GROUP_ID.x * (8 * gl_WorkGroupSize.x) + gl_LocalInvocationID.x * 8;
+  const uint n0 = PTN_GROUP_ID.y * 8;
+  GemmCol cols[8];
+  for (uint j = 0; j < 8; ++j) cols[j] = gemm_col(n0 + j);
+  float acc[8][8];
+  for (uint i = 0; i < 8; ++i)
+    for (uint j = 0; j < 8; ++j) acc[i][j] = 0.0;
+  for (uint k = 0; k < GEMM_K; ++k) {
+    const GemmK kk = gemm_k(k);
+    float a[8], b[8];
+    for (uint i = 0; i < 8; ++i) a[i] = gemm_a(m0 + i, k);
+    for (uint j = 0; j < 8; ++j) b[j] = gemm_b(kk, cols[j]);
+    for (uint i = 0; i < 8; ++i)
+      for (uint j = 0; j < 8; ++j) acc[i][j] = fma(a[i], b[j], acc[i][j]);
+  }
+  for (uint j = 0; j < 8; ++j) {
+    if (!gemm_col_valid(cols[j])) continue;
+    for (uint i = 0; i < 8; ++i)
+      if (m0 + i < GEMM_M) gemm_store(m0 + i, cols[j], acc[i][j]);
+  }
+}
+
+void gemm_tiled() {
+  const uint tx = gl_LocalInvocationID.x, ty = gl_LocalInvocationID.y, t = ty * 16 + tx;
+  const uint m0 = PTN_GROUP_ID.x * 64, n0 = PTN_GROUP_ID.y * 64;
+  float acc[4][4];
+  for (uint i = 0; i < 4; ++i)
+    for (uint j = 0; j < 4; ++j) acc[i][j] = 0.0;
+  // Each thread stages 4 elements of each tile: column t % 64, k rows t / 64 + 4 r.
+  const uint lm = t % 64, lk = t / 64;
+  const GemmCol col = gemm_col(n0 + lm);
+  for (uint k0 = 0; k0 < GEMM_K; k0 += 16) {
+    for (uint r = 0; r < 4; ++r) {
+      const uint k = k0 + lk + 4 * r;
+      const bool in_k = k < GEMM_K;
+      gemm_as[(lk + 4 * r) * 64 + lm] = in_k ? gemm_a(m0 + lm, k) : 0.0;
+      gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(gemm_k(k), col) : 0.0;
+    }
+    barrier();
+    for (uint kk = 0; kk < 16; ++kk) {
+      float a[4], b[4];
+      for (uint i = 0; i < 4; ++i) a[i] = gemm_as[kk * 64 + ty * 4 + i];
+      for (uint j = 0; j < 4; ++j) b[j] = gemm_bs[kk * 64 + tx * 4 + j];
+      for (uint i = 0; i < 4; ++i)
+        for (uint j = 0; j < 4; ++j) acc[i][j] = fma(a[i], b[j], acc[i][j]);
+    }
+    barrier();
+  }
+  for (uint j = 0; j < 4; ++j) {
+    const GemmCol c = gemm_col(n0 + tx * 4 + j);
+    if (!gemm_col_valid(c)) continue;
+    for (uint i = 0; i < 4; ++i)
+      if (m0 + ty * 4 + i < GEMM_M) gemm_store(m0 + ty * 4 + i, c, acc[i][j]);
+  }
+}
+
+void gemm_main() {
+  if (kGemmVariant == 0)
+    gemm_lanes();
+  else
+    gemm_tiled();
+}
