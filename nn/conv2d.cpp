@@ -1,7 +1,6 @@
 #include "nn/conv2d.h"
 
-#include <cmath>
-
+#include "nn/activation_reference.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
@@ -37,15 +36,6 @@ ConvOptions options(const Conv2dParams& p, const char* name, bool accumulate = f
   o.accumulate = accumulate;
   o.name = name;
   return o;
-}
-
-double activate(FusedActivation a, double x) {
-  switch (a) {
-    case FusedActivation::Relu: return x > 0 ? x : 0;
-    case FusedActivation::Sigmoid: return 1 / (1 + std::exp(-x));
-    case FusedActivation::Tanh: return std::tanh(x);
-    default: return x;
-  }
 }
 
 }  // namespace
@@ -124,7 +114,7 @@ std::vector<double> conv2d_forward_reference(const std::vector<double>& x, const
   for_each_tap(xs, ws, p, [&](std::size_t xi, std::size_t wi, std::size_t yi) { y[yi] += x[xi] * w[wi]; });
   const std::uint64_t positions = std::uint64_t{ys[2]} * ys[3];
   for (std::size_t i = 0; i < y.size(); ++i)
-    y[i] = activate(p.activation, y[i] + (bias.empty() ? 0.0 : bias[(i / positions) % ys[1]]));
+    y[i] = activation_reference(p.activation, y[i] + (bias.empty() ? 0.0 : bias[(i / positions) % ys[1]]));
   return y;
 }
 

@@ -70,6 +70,34 @@ void check_geometry(const char* op, const ConvGeometry& g) {
 
 std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.empty() ? fallback : o.name; }
 
+// Dispatches a GEMM kernel over k in [0, K), in parts that keep each invocation's
+// loop below the device's iteration limit. Parts after the first add to the
+// output; bias and activation apply once, in the last. The output is the last arg.
+void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
+                   std::uint64_t K, std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work,
+                   const std::string& name) {
+  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : 1;
+  const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
+  const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
+  const auto groups = gemm_groups(k, v, m, n);
+  for (std::uint64_t i = 0; i < parts; ++i) {
+    shader::ConvPush p = push;
+    p.k_begin = static_cast<std::uint32_t>(i * chunk);
+    p.k_count = static_cast<std::uint32_t>(std::min(chunk, K - i * chunk));
+    if (i > 0) {
+      p.flags |= CONV_FLAG_ACCUMULATE;
+      args.back().access = rt::Access::ReadWrite;
+    }
+    if (i + 1 < parts) {
+      p.flags &= ~CONV_FLAG_BIAS;
+      p.activation = ACTIVATION_NONE;
+    }
+    const double share = double(p.k_count) / double(K);
+    g.dispatch(k, groups, args, p, {work.flops * share, work.bytes * share},
+               parts == 1 ? name : name + " part " + std::to_string(i + 1));
+  }
+}
+
 }  // namespace
 
 void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
@@ -79,11 +107,10 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
-  const double bytes = double(weight.size + large.size + out_small.size);
-  g.dispatch(k, gemm_groups(k, v, geo.small_c, geo.batch * geo.small_size()),
-             {rt::in(weight), rt::in(large), rt::in(has_bias ? bias : weight),
-              o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
-             push, {2.0 * geo.macs(), bytes}, name_or(o, "conv_gather"));
+  dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
+                {rt::in(weight), rt::in(large), rt::in(has_bias ? bias : weight),
+                 o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
+                push, {2.0 * geo.macs(), double(weight.size + large.size + out_small.size)}, name_or(o, "conv_gather"));
 }
 
 void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView small,
@@ -98,15 +125,18 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
                       geo.small == geo.large && bias.buffer == nullptr && o.activation == FusedActivation::None;
   if (direct) {
-    g.dispatch(gemm, gemm_groups(gemm, v, m, n), {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
-               push_of(geo, o, CONV_FLAG_DIRECT), {2.0 * geo.macs(), double(weight.size + small.size + out_large.size)}, name);
+    dispatch_gemm(g, gemm, v, m, n, geo.small_c,
+                  {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
+                  push_of(geo, o, CONV_FLAG_DIRECT), {2.0 * geo.macs(), double(weight.size + small.size + out_large.size)},
+                  name);
     return;
   }
   const rt::BufferView col = g.scratch(m * n * sizeof(float), name + " columns");
   ConvOptions col_options = o;
   col_options.accumulate = false;
-  g.dispatch(gemm, gemm_groups(gemm, v, m, n), {rt::in(weight), rt::in(small), rt::out(col)},
-             push_of(geo, col_options, 0), {2.0 * geo.macs(), double(weight.size + small.size + col.size)}, name + " gemm");
+  dispatch_gemm(g, gemm, v, m, n, geo.small_c, {rt::in(weight), rt::in(small), rt::out(col)},
+                push_of(geo, col_options, 0), {2.0 * geo.macs(), double(weight.size + small.size + col.size)},
+                name + " gemm");
   const rt::Kernel& col2im = ctx.kernel(shaders::conv_col2im, elementwise_spec(ctx));
   const bool has_bias = bias.buffer != nullptr;
   const std::uint64_t elements = geo.batch * geo.large_c * geo.large_size();
@@ -120,9 +150,9 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   check_geometry("conv_weight_grad", geo);
   const GemmVariant v = resolve(g.context(), o.variant);
   const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v));
-  g.dispatch(k, gemm_groups(k, v, geo.small_c, geo.large_c * geo.taps()),
-             {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
-             {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
+  dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
+                {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
+                {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
 }
 
 void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions,
@@ -133,10 +163,19 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   geo.small = {1, 1, static_cast<std::uint32_t>(positions)};
   check_floats("bias_grad", "dy", dy, batch * channels * positions);
   check_floats("bias_grad", "db", db, channels);
-  const rt::Kernel& k = g.context().kernel(shaders::bias_grad, elementwise_spec(g.context()));
+  // A power-of-two workgroup for the shared-memory tree.
+  const std::uint32_t max_wg = std::min<std::uint32_t>(256, g.context().limits().max_workgroup_invocations);
+  std::uint32_t wg = 1;
+  while (wg * 2 <= max_wg) wg *= 2;
+  check_loop("bias_grad", g.context(), (double(batch) * double(positions) + wg - 1) / wg);
+  rt::KernelSpec spec;
+  spec.workgroup = {wg, 1, 1};
+  spec.constants = {{3, wg}};
+  spec.shared_memory = wg * sizeof(float);
+  const rt::Kernel& k = g.context().kernel(shaders::bias_grad, spec);
   ConvOptions o;
   o.accumulate = accumulate;
-  g.dispatch(k, k.groups_for({channels, 1, 1}), {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
+  g.dispatch(k, {channels, 1, 1}, {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
              push_of(geo, o, 0), {double(batch) * channels * double(positions), double(dy.size + db.size)},
              name.empty() ? "bias_grad" : std::move(name));
 }

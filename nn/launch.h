@@ -17,6 +17,14 @@ inline void check_floats(const char* op, const char* arg, const rt::BufferView& 
                     " floats, " + std::to_string(count) + " needed");
 }
 
+// Throws unless `trips` loop iterations per invocation stay within the device's limit.
+inline void check_loop(const char* op, const rt::Context& context, double trips) {
+  if (trips > context.limits().max_loop_iterations)
+    throw rt::Error(std::string(op) + ": an invocation would loop " + std::to_string(static_cast<long long>(trips)) +
+                    " times, more than the device's " + std::to_string(context.limits().max_loop_iterations) +
+                    " (lavapipe ends longer loops); use a smaller batch");
+}
+
 // One invocation per element: 64 wide, or the device's maximum if smaller.
 inline rt::KernelSpec elementwise_spec(const rt::Context& context) {
   rt::KernelSpec spec;

@@ -71,6 +71,9 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   info.type = type_name(base.deviceType);
   info.driver = has_driver ? std::string(driver.driverName) + " (" + driver.driverInfo + ")"
                            : "driver version " + std::to_string(base.driverVersion);
+  // llvmpipe's gallivm ends any shader loop after 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS).
+  const bool llvmpipe = (has_driver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) ||
+                        info.name.find("llvmpipe") != std::string::npos;
 
   const VkPhysicalDeviceLimits& l = base.limits;
   Limits& lim = info.limits;
@@ -85,6 +88,7 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   lim.min_storage_buffer_offset_alignment = l.minStorageBufferOffsetAlignment;
   lim.max_memory_allocation_count = l.maxMemoryAllocationCount;
   lim.max_memory_allocation_size = maint3.maxMemoryAllocationSize;
+  lim.max_loop_iterations = llvmpipe ? 65535 : UINT32_MAX;
   lim.subgroup_size = subgroup.subgroupSize;
   lim.min_subgroup_size = info.subgroup_size_control ? sizectl.minSubgroupSize : subgroup.subgroupSize;
   lim.max_subgroup_size = info.subgroup_size_control ? sizectl.maxSubgroupSize : subgroup.subgroupSize;
@@ -132,6 +136,7 @@ std::string describe(const DeviceInfo& info) {
   for (const auto& h : info.heaps)
     s << " " << format_bytes(static_cast<double>(h.size)) << (h.device_local ? " device-local" : " host");
   s << ", at most " << l.max_memory_allocation_count << " allocations";
+  if (l.max_loop_iterations != UINT32_MAX) s << "\n   shader loops end after " << l.max_loop_iterations << " iterations";
   return s.str();
 }
 

@@ -46,15 +46,18 @@ LimitOverrides LimitOverrides::parse(const std::string& text) {
     else if (key == "invocations") o.max_workgroup_invocations = u32;
     else if (key == "shared_memory") o.max_shared_memory = u32;
     else if (key == "storage_buffer_range") o.max_storage_buffer_range = v;
+    else if (key == "loop_iterations") o.max_loop_iterations = u32;
     else
       throw Error("limit override '" + key +
-                  "': unknown; use workgroup_count, invocations, shared_memory or storage_buffer_range");
+                  "': unknown; use workgroup_count, invocations, shared_memory, storage_buffer_range or "
+                  "loop_iterations");
   }
   return o;
 }
 
 bool LimitOverrides::any() const {
-  return max_workgroup_count || max_workgroup_invocations || max_shared_memory || max_storage_buffer_range;
+  return max_workgroup_count || max_workgroup_invocations || max_shared_memory || max_storage_buffer_range ||
+         max_loop_iterations;
 }
 
 Limits apply(Limits limits, const LimitOverrides& o) {
@@ -63,6 +66,7 @@ Limits apply(Limits limits, const LimitOverrides& o) {
   for (auto& s : limits.max_workgroup_size) s = std::min(s, limits.max_workgroup_invocations);
   lower(limits.max_shared_memory, o.max_shared_memory);
   lower(limits.max_storage_buffer_range, o.max_storage_buffer_range);
+  lower(limits.max_loop_iterations, o.max_loop_iterations);
   return limits;
 }
 

@@ -19,6 +19,9 @@ struct Limits {
   std::uint64_t min_storage_buffer_offset_alignment = 1;
   std::uint32_t max_memory_allocation_count = 0;
   std::uint64_t max_memory_allocation_size = 0;
+  // Loop iterations one invocation may run in total: llvmpipe (lavapipe) silently
+  // ends loops after 65535; kernels split their work to stay below it.
+  std::uint32_t max_loop_iterations = UINT32_MAX;
   std::uint32_t subgroup_size = 0;              // the size shaders run with
   std::uint32_t min_subgroup_size = 0;
   std::uint32_t max_subgroup_size = 0;
@@ -31,8 +34,10 @@ struct LimitOverrides {
   std::optional<std::uint32_t> max_workgroup_invocations;
   std::optional<std::uint32_t> max_shared_memory;
   std::optional<std::uint64_t> max_storage_buffer_range;
+  std::optional<std::uint32_t> max_loop_iterations;
 
-  // Parses "workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128".
+  // Parses "workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128"
+  // (and loop_iterations=N).
   static LimitOverrides parse(const std::string& text);
   bool any() const;
 };

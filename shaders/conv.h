@@ -21,11 +21,13 @@ struct ConvPush {
   uint p_d, p_h, p_w;
   uint activation;  // ACTIVATION_* of the output (forward kernels)
   uint flags;       // CONV_FLAG_*
+  uint k_begin;     // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
+  uint k_count;     // this dispatch adds (lavapipe caps loops at 65535 iterations)
 };
 PTN_SHADER_NAMESPACE_END
 
 #define CONV_FLAG_BIAS 1u        // add bias[channel of the output]
-#define CONV_FLAG_ACCUMULATE 2u  // add to the output instead of overwriting it
+#define CONV_FLAG_ACCUMULATE 2u  // out = act(out + sum + bias) instead of act(sum + bias)
 #define CONV_FLAG_DIRECT 4u      // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
 
 #define ACTIVATION_NONE 0u

@@ -33,11 +33,7 @@ float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[k * GEMM_M + m] : 0.0;
 float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
 
 void gemm_store(uint m, GemmCol c, float acc) {
-  if ((pc.p.flags & CONV_FLAG_DIRECT) == 0) {
-    col[m * GEMM_N + c.n] = acc;
-    return;
-  }
-  const uint i = c.direct_base + m * conv_small_size();
+  const uint i = (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
   col[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? col[i] + acc : acc;
 }
 

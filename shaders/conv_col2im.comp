@@ -36,7 +36,6 @@ void main() {
       }
     }
   }
-  if ((pc.p.flags & CONV_FLAG_BIAS) != 0) acc += bias[lc];
-  acc = conv_activate(acc);
-  large[e] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? large[e] + acc : acc;
+  large[e] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? large[e] : 0.0,
+                        (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[lc] : 0.0);
 }

@@ -7,6 +7,22 @@ uint conv_small_size() { return pc.p.small_d * pc.p.small_h * pc.p.small_w; }
 uint conv_large_size() { return pc.p.large_d * pc.p.large_h * pc.p.large_w; }
 uint conv_taps() { return pc.p.k_d * pc.p.k_h * pc.p.k_w; }
 
+float conv_activate(float x) {
+  switch (pc.p.activation) {
+    case ACTIVATION_RELU: return max(x, 0.0);
+    case ACTIVATION_SIGMOID: return 1.0 / (1.0 + exp(-x));
+    case ACTIVATION_TANH: return tanh(x);
+    default: return x;
+  }
+}
+
+#define GEMM_K_BEGIN pc.p.k_begin
+#define GEMM_K_END (pc.p.k_begin + pc.p.k_count)
+
+// The value a kernel writes: act(previous + acc + bias), where the caller passes
+// previous = the output's value when accumulating (else 0) and bias = 0 without one.
+float conv_output(float acc, float previous, float bias_value) { return conv_activate(previous + acc + bias_value); }
+
 // (d, h, w) of a linear position in a d x h x w grid.
 uvec3 conv_unflatten(uint i, uint h, uint w) { return uvec3(i / (h * w), (i / w) % h, i % w); }
 
@@ -22,11 +38,3 @@ int conv_large_index(ivec3 p) {
   return (p.x * int(pc.p.large_h) + p.y) * int(pc.p.large_w) + p.z;
 }
 
-float conv_activate(float x) {
-  switch (pc.p.activation) {
-    case ACTIVATION_RELU: return max(x, 0.0);
-    case ACTIVATION_SIGMOID: return 1.0 / (1.0 + exp(-x));
-    case ACTIVATION_TANH: return tanh(x);
-    default: return x;
-  }
-}

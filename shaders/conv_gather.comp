@@ -42,9 +42,8 @@ float gemm_b(GemmK k, GemmCol c) {
 
 void gemm_store(uint m, GemmCol c, float acc) {
   const uint i = c.out_base + m * conv_small_size();
-  if ((pc.p.flags & CONV_FLAG_BIAS) != 0) acc += bias[m];
-  acc = conv_activate(acc);
-  out_small[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? out_small[i] + acc : acc;
+  out_small[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? out_small[i] : 0.0,
+                             (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[m] : 0.0);
 }
 
 #include "gemm.glsl"

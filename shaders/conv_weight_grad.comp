@@ -46,7 +46,7 @@ float gemm_b(GemmK k, GemmCol c) {
 
 void gemm_store(uint m, GemmCol c, float acc) {
   const uint i = m * GEMM_N + c.n;
-  grad[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? grad[i] + acc : acc;
+  grad[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? grad[i] : 0.0, 0.0);
 }
 
 #include "gemm.glsl"

@@ -1,5 +1,6 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader defines GEMM_M, GEMM_N, GEMM_K and
+// The including shader defines GEMM_M, GEMM_N, GEMM_K (the row length of A), the
+// range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
 //   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
 //   float gemm_a(uint m, uint k);           A, zero for m >= GEMM_M
@@ -29,7 +30,7 @@ void gemm_lanes() {
   float acc[8][8];
   for (uint i = 0; i < 8; ++i)
     for (uint j = 0; j < 8; ++j) acc[i][j] = 0.0;
-  for (uint k = 0; k < GEMM_K; ++k) {
+  for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; ++k) {
     const GemmK kk = gemm_k(k);
     float a[8], b[8];
     for (uint i = 0; i < 8; ++i) a[i] = gemm_a(m0 + i, k);
@@ -53,10 +54,10 @@ void gemm_tiled() {
   // Each thread stages 4 elements of each tile: column t % 64, k rows t / 64 + 4 r.
   const uint lm = t % 64, lk = t / 64;
   const GemmCol col = gemm_col(n0 + lm);
-  for (uint k0 = 0; k0 < GEMM_K; k0 += 16) {
+  for (uint k0 = GEMM_K_BEGIN; k0 < GEMM_K_END; k0 += 16) {
     for (uint r = 0; r < 4; ++r) {
       const uint k = k0 + lk + 4 * r;
-      const bool in_k = k < GEMM_K;
+      const bool in_k = k < GEMM_K_END;
       gemm_as[(lk + 4 * r) * 64 + lm] = in_k ? gemm_a(m0 + lm, k) : 0.0;
       gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(gemm_k(k), col) : 0.0;
     }

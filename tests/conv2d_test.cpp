@@ -71,10 +71,7 @@ class Conv2dTest : public VkTest {
                      nn::conv2d_backward_data_reference(to_double(dy), c.x, to_double(w), c.w, p)), tol);
     EXPECT_LT(rel_l2(ctx().download<float>(d.dw.buffer()),
                      nn::conv2d_backward_weight_reference(to_double(x), c.x, to_double(dy), c.w, p)), tol);
-    std::vector<double> db_ref(c.w[0], 0.0);
-    const std::uint64_t positions = std::uint64_t{ys[2]} * ys[3];
-    for (std::size_t i = 0; i < dy.size(); ++i) db_ref[(i / positions) % ys[1]] += dy[i];
-    EXPECT_LT(rel_l2(ctx().download<float>(d.db.buffer()), db_ref), tol);
+    EXPECT_LT(rel_l2(ctx().download<float>(d.db.buffer()), channel_sums(dy, ys[1], std::size_t{ys[2]} * ys[3])), tol);
   }
 };
 
@@ -94,25 +91,13 @@ TEST(Conv2dReference, BackwardMatchesFiniteDifferences) {
   const nn::Shape ys = nn::conv2d_output_shape(xs, ws, p);
   auto x = to_double(random_floats(nn::numel(xs), 5)), w = to_double(random_floats(nn::numel(ws), 6));
   const auto r = to_double(random_floats(nn::numel(ys), 7));
-  auto loss = [&] {
-    const auto y = nn::conv2d_forward_reference(x, xs, w, ws, {}, p);
-    double s = 0;
-    for (std::size_t i = 0; i < y.size(); ++i) s += r[i] * y[i];
-    return s;
-  };
+  auto loss = [&] { return dot(r, nn::conv2d_forward_reference(x, xs, w, ws, {}, p)); };
   const auto dx = nn::conv2d_backward_data_reference(r, xs, w, ws, p);
   const auto dw = nn::conv2d_backward_weight_reference(x, xs, r, ws, p);
-  auto fd = [&](std::vector<double>& v, std::size_t i) {
-    const double h = 1e-5, keep = v[i];
-    v[i] = keep + h;
-    const double up = loss();
-    v[i] = keep - h;
-    const double down = loss();
-    v[i] = keep;
-    return (up - down) / (2 * h);
-  };
-  for (std::size_t i = 0; i < x.size(); i += 7) EXPECT_NEAR(fd(x, i), dx[i], 1e-7 * (1 + std::abs(dx[i]))) << i;
-  for (std::size_t i = 0; i < w.size(); i += 3) EXPECT_NEAR(fd(w, i), dw[i], 1e-7 * (1 + std::abs(dw[i]))) << i;
+  for (std::size_t i = 0; i < x.size(); i += 7)
+    EXPECT_NEAR(central_difference(loss, x, i), dx[i], 1e-7 * (1 + std::abs(dx[i]))) << i;
+  for (std::size_t i = 0; i < w.size(); i += 3)
+    EXPECT_NEAR(central_difference(loss, w, i), dw[i], 1e-7 * (1 + std::abs(dw[i]))) << i;
 }
 
 TEST_F(Conv2dTest, RepeatedRunsAreBitIdentical) {

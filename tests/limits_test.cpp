@@ -4,6 +4,7 @@
 
 #include "nn/axpy.h"
 #include "nn/fill.h"
+#include "nn/linear.h"
 #include "nn/reduce_sum.h"
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
@@ -94,6 +95,36 @@ TEST(Limits, SharedMemoryBeyondTheLimitIsRejected) {
   EXPECT_NE(msg.find("maxComputeSharedMemorySize"), std::string::npos) << msg;
 }
 
+TEST(Limits, LavapipeLoopLimitIsKnown) {
+  rt::Context ctx(lowered(""));
+  if (ctx.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
+  EXPECT_EQ(ctx.limits().max_loop_iterations, 65535u);
+}
+
+// With at most 40 loop iterations per invocation, a 100-long dot product runs in
+// parts that accumulate, with bias and activation applied once, at the end.
+TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
+  rt::Context ctx(lowered("loop_iterations=40"));
+  const nn::Shape xs{3, 100}, ws{20, 100};
+  const auto x = random_floats(300, 1), w = random_floats(2000, 2), b = random_floats(20, 3);
+  nn::Tensor tx(ctx, xs, "x"), tw(ctx, ws, "w"), tb(ctx, {20}, "b"), ty(ctx, {3, 20}, "y"), tdw(ctx, ws, "dw");
+  ctx.upload(tx.buffer(), x);
+  ctx.upload(tw.buffer(), w);
+  ctx.upload(tb.buffer(), b);
+  for (auto v : {nn::GemmVariant::Lanes, nn::GemmVariant::Tiled}) {
+    rt::Graph g(ctx);
+    nn::linear_forward(g, tx, tw, tb, ty, {nn::FusedActivation::Tanh, v});
+    g.run();
+    if (v == nn::GemmVariant::Lanes) {
+      EXPECT_EQ(g.node_count(), 5u);  // parts of 20 k: half the limit
+    }
+    EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
+                     nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::FusedActivation::Tanh)),
+              1e-6);
+  }
+  EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+}
+
 TEST(Limits, OverridesOnlyLowerLimits) {
   rt::Context ctx(lowered("workgroup_count=4000000000"));
   EXPECT_EQ(ctx.limits().max_workgroup_count, ctx.info().limits.max_workgroup_count);
@@ -114,6 +145,7 @@ TEST(Limits, ParseRejectsNonsense) {
   EXPECT_THROW(rt::LimitOverrides::parse("workgroup_count=-1"), rt::Error);
   EXPECT_THROW(rt::LimitOverrides::parse("workgroup_count=12Q"), rt::Error);
   EXPECT_THROW(rt::LimitOverrides::parse("colour=3"), rt::Error);
+  EXPECT_EQ(*rt::LimitOverrides::parse("loop_iterations=100").max_loop_iterations, 100u);
   const auto o = rt::LimitOverrides::parse("storage_buffer_range=64M,shared_memory=16K");
   EXPECT_EQ(*o.max_storage_buffer_range, 64u << 20);
   EXPECT_EQ(*o.max_shared_memory, 16u << 10);

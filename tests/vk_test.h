@@ -62,6 +62,32 @@ inline double rel_l2(const std::vector<float>& got, const std::vector<double>& w
 
 inline std::vector<double> to_double(const std::vector<float>& v) { return {v.begin(), v.end()}; }
 
+// Central difference of loss() with respect to v[i], in double precision.
+inline double central_difference(const std::function<double()>& loss, std::vector<double>& v, std::size_t i,
+                                 double h = 1e-5) {
+  const double keep = v[i];
+  v[i] = keep + h;
+  const double up = loss();
+  v[i] = keep - h;
+  const double down = loss();
+  v[i] = keep;
+  return (up - down) / (2 * h);
+}
+
+// sum(r * y): the scalar whose gradient with respect to y is r.
+inline double dot(const std::vector<double>& r, const std::vector<double>& y) {
+  double s = 0;
+  for (std::size_t i = 0; i < y.size(); ++i) s += r[i] * y[i];
+  return s;
+}
+
+// Per-channel sums of a [batch][channels][positions] tensor: the bias gradient.
+inline std::vector<double> channel_sums(const std::vector<float>& dy, std::size_t channels, std::size_t positions) {
+  std::vector<double> s(channels, 0.0);
+  for (std::size_t i = 0; i < dy.size(); ++i) s[(i / positions) % channels] += dy[i];
+  return s;
+}
+
 // The message of the rt::Error that f throws, or "(no error)".
 inline std::string error_of(const std::function<void()>& f) {
   try {

@@ -1,0 +1,98 @@
+#include "nn/linear.h"
+
+#include "nn/activation_reference.h"
+#include "runtime/error.h"
+
+namespace ptn::nn {
+namespace {
+
+ConvGeometry geometry(const char* op, const Shape& xs, const Shape& ws) {
+  if (xs.size() != 2 || ws.size() != 2)
+    throw rt::Error(std::string(op) + ": x must be [B, IN] and weight [OUT, IN], got x " + to_string(xs) +
+                    " and weight " + to_string(ws));
+  if (xs[1] != ws[1])
+    throw rt::Error(std::string(op) + ": x has " + std::to_string(xs[1]) + " features, weight expects " +
+                    std::to_string(ws[1]));
+  ConvGeometry g;
+  g.batch = xs[0];
+  g.large_c = xs[1];
+  g.small_c = ws[0];
+  return g;
+}
+
+ConvOptions options(const LinearParams& p, const char* name, bool accumulate = false) {
+  ConvOptions o;
+  o.variant = p.variant;
+  o.accumulate = accumulate;
+  o.name = name;
+  return o;
+}
+
+}  // namespace
+
+void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias,
+                    const TensorView& y, const LinearParams& p) {
+  const ConvGeometry geo = geometry("linear_forward", x.shape, w.shape);
+  check_shape("linear_forward", "x", x, x.shape);
+  check_shape("linear_forward", "weight", w, w.shape);
+  check_shape("linear_forward", "y", y, {x.shape[0], w.shape[0]});
+  if (bias.view.buffer) check_shape("linear_forward", "bias", bias, {w.shape[0]});
+  ConvOptions o = options(p, "linear_forward");
+  o.activation = p.activation;
+  conv_gather(g, geo, w.view, x.view, bias.view, y.view, o);
+}
+
+void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& w, const TensorView& dx,
+                          const LinearParams& p) {
+  const ConvGeometry geo = geometry("linear_backward_data", dx.shape, w.shape);
+  check_shape("linear_backward_data", "dy", dy, {dx.shape[0], w.shape[0]});
+  check_shape("linear_backward_data", "dx", dx, dx.shape);
+  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, options(p, "linear_backward_data"));
+}
+
+void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,
+                            const TensorView& db, const LinearParams& p, bool accumulate) {
+  const ConvGeometry geo = geometry("linear_backward_weight", x.shape, dw.shape);
+  check_shape("linear_backward_weight", "dy", dy, {x.shape[0], dw.shape[0]});
+  check_shape("linear_backward_weight", "dweight", dw, dw.shape);
+  conv_weight_grad(g, geo, dy.view, x.view, dw.view, options(p, "linear_backward_weight", accumulate));
+  if (db.view.buffer) {
+    check_shape("linear_backward_weight", "dbias", db, {dw.shape[0]});
+    bias_grad(g, geo.batch, geo.small_c, 1, dy.view, db.view, accumulate, "linear_backward_bias");
+  }
+}
+
+std::vector<double> linear_forward_reference(const std::vector<double>& x, const Shape& xs,
+                                             const std::vector<double>& w, const Shape& ws,
+                                             const std::vector<double>& bias, FusedActivation a) {
+  std::vector<double> y(std::size_t{xs[0]} * ws[0]);
+  for (std::uint32_t b = 0; b < xs[0]; ++b)
+    for (std::uint32_t o = 0; o < ws[0]; ++o) {
+      double s = bias.empty() ? 0.0 : bias[o];
+      for (std::uint32_t i = 0; i < xs[1]; ++i) s += x[std::size_t{b} * xs[1] + i] * w[std::size_t{o} * ws[1] + i];
+      y[std::size_t{b} * ws[0] + o] = activation_reference(a, s);
+    }
+  return y;
+}
+
+std::vector<double> linear_backward_data_reference(const std::vector<double>& dy, const Shape& xs,
+                                                   const std::vector<double>& w, const Shape& ws) {
+  std::vector<double> dx(numel(xs), 0.0);
+  for (std::uint32_t b = 0; b < xs[0]; ++b)
+    for (std::uint32_t o = 0; o < ws[0]; ++o)
+      for (std::uint32_t i = 0; i < xs[1]; ++i)
+        dx[std::size_t{b} * xs[1] + i] += dy[std::size_t{b} * ws[0] + o] * w[std::size_t{o} * ws[1] + i];
+  return dx;
+}
+
+std::vector<double> linear_backward_weight_reference(const std::vector<double>& x, const Shape& xs,
+                                                     const std::vector<double>& dy, const Shape& ws) {
+  std::vector<double> dw(numel(ws), 0.0);
+  for (std::uint32_t b = 0; b < xs[0]; ++b)
+    for (std::uint32_t o = 0; o < ws[0]; ++o)
+      for (std::uint32_t i = 0; i < xs[1]; ++i)
+        dw[std::size_t{o} * ws[1] + i] += dy[std::size_t{b} * ws[0] + o] * x[std::size_t{b} * xs[1] + i];
+  return dw;
+}
+
+}  // namespace ptn::nn

@@ -1,0 +1,37 @@
+// linear: PyTorch Linear, y = act(x W^T + b). x [B, IN], weight [OUT, IN], bias
+// [OUT], y [B, OUT]. A 1x1 convolution with one position on the convolution GEMM
+// kernels: at batch 6 each workgroup owns 8 batch columns and 8 x (lanes) output
+// rows, so the skinny 6 x 16384 x 1024 shape reads every weight once.
+#pragma once
+
+#include <vector>
+
+#include "nn/conv_gemm.h"
+#include "nn/tensor.h"
+
+namespace ptn::nn {
+
+struct LinearParams {
+  FusedActivation activation = FusedActivation::None;
+  GemmVariant variant = GemmVariant::Auto;
+};
+
+void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& weight, const TensorView& bias,
+                    const TensorView& y, const LinearParams& p = {});
+// dx = dy W (dy already multiplied by the activation's derivative).
+void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& weight, const TensorView& dx,
+                          const LinearParams& p = {});
+// dweight (+)= dy^T x; dbias (+)= sum of dy over the batch (if not empty).
+void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dweight,
+                            const TensorView& dbias, const LinearParams& p = {}, bool accumulate = false);
+
+// CPU references in double precision.
+std::vector<double> linear_forward_reference(const std::vector<double>& x, const Shape& xs,
+                                             const std::vector<double>& w, const Shape& ws,
+                                             const std::vector<double>& bias, FusedActivation a);
+std::vector<double> linear_backward_data_reference(const std::vector<double>& dy, const Shape& xs,
+                                                   const std::vector<double>& w, const Shape& ws);
+std::vector<double> linear_backward_weight_reference(const std::vector<double>& x, const Shape& xs,
+                                                     const std::vector<double>& dy, const Shape& ws);
+
+}  // namespace ptn::nn

@@ -1,0 +1,75 @@
+// linear forward and backward against the double-precision reference, for both
+// GEMM variants, at the paper's skinny shapes and odd ones; finite differences.
+#include "nn/linear.h"
+#include "vk_test.h"
+
+namespace ptn::test {
+namespace {
+
+class LinearTest : public VkTest {
+ protected:
+  void check_case(nn::Shape xs, nn::Shape ws, nn::FusedActivation a, nn::GemmVariant variant) {
+    SCOPED_TRACE("x " + nn::to_string(xs) + " w " + nn::to_string(ws));
+    const nn::LinearParams p{a, variant};
+    const nn::Shape ys{xs[0], ws[0]};
+    const auto x = random_floats(nn::numel(xs), 1), w = random_floats(nn::numel(ws), 2, -0.05f, 0.05f);
+    const auto b = random_floats(ws[0], 3), dy = random_floats(nn::numel(ys), 4);
+    nn::Tensor tx(ctx(), xs, "x"), tw(ctx(), ws, "w"), tb(ctx(), {ws[0]}, "b"), ty(ctx(), ys, "y");
+    nn::Tensor tdy(ctx(), ys, "dy"), tdx(ctx(), xs, "dx"), tdw(ctx(), ws, "dw"), tdb(ctx(), {ws[0]}, "db");
+    ctx().upload(tx.buffer(), x);
+    ctx().upload(tw.buffer(), w);
+    ctx().upload(tb.buffer(), b);
+    ctx().upload(tdy.buffer(), dy);
+    rt::Graph g(ctx());
+    nn::linear_forward(g, tx, tw, tb, ty, p);
+    nn::linear_backward_data(g, tdy, tw, tdx, p);
+    nn::linear_backward_weight(g, tx, tdy, tdw, tdb, p);
+    g.run();
+    // fp32 sums of up to 16384 products: relative L2 error below 1e-5.
+    const double tol = 1e-5;
+    EXPECT_LT(rel_l2(ctx().download<float>(ty.buffer()),
+                     nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), a)),
+              tol);
+    EXPECT_LT(rel_l2(ctx().download<float>(tdx.buffer()),
+                     nn::linear_backward_data_reference(to_double(dy), xs, to_double(w), ws)),
+              tol);
+    EXPECT_LT(rel_l2(ctx().download<float>(tdw.buffer()),
+                     nn::linear_backward_weight_reference(to_double(x), xs, to_double(dy), ws)),
+              tol);
+    EXPECT_LT(rel_l2(ctx().download<float>(tdb.buffer()), channel_sums(dy, ws[0], 1)), tol);
+  }
+
+  void check_all(nn::GemmVariant v) {
+    using A = nn::FusedActivation;
+    check_case({6, 16384}, {1024, 16384}, A::Relu, v);  // fc1
+    check_case({6, 1024}, {1024, 1024}, A::Relu, v);    // fc2
+    check_case({6, 512}, {13824, 512}, A::Relu, v);     // decoder fc
+    check_case({1, 7}, {3, 7}, A::None, v);
+    check_case({9, 33}, {65, 33}, A::Tanh, v);
+    check_case({13, 100}, {129, 100}, A::Sigmoid, v);
+  }
+};
+
+TEST_F(LinearTest, MatchesReferenceWithLanes) { check_all(nn::GemmVariant::Lanes); }
+TEST_F(LinearTest, MatchesReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
+
+TEST(LinearReference, BackwardMatchesFiniteDifferences) {
+  const nn::Shape xs{3, 5}, ws{4, 5};
+  auto x = to_double(random_floats(15, 5)), w = to_double(random_floats(20, 6));
+  const auto r = to_double(random_floats(12, 7));
+  auto loss = [&] { return dot(r, nn::linear_forward_reference(x, xs, w, ws, {}, nn::FusedActivation::None)); };
+  const auto dx = nn::linear_backward_data_reference(r, xs, w, ws);
+  const auto dw = nn::linear_backward_weight_reference(x, xs, r, ws);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(central_difference(loss, x, i), dx[i], 1e-8) << i;
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(central_difference(loss, w, i), dw[i], 1e-8) << i;
+}
+
+TEST_F(VkTest, LinearRejectsMismatchedShapes) {
+  nn::Tensor x(ctx(), {2, 8}, "x"), w(ctx(), {4, 7}, "w"), y(ctx(), {2, 4}, "y");
+  rt::Graph g(ctx());
+  EXPECT_NE(error_of([&] { nn::linear_forward(g, x, w, {}, y); }).find("x has 8 features, weight expects 7"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace ptn::test
