@@ -22,9 +22,8 @@ if(PTN_KERNEL_BENCHES)
   target_include_directories(ptn-bench-kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
   target_link_libraries(ptn-bench-kernels PRIVATE ptn_nn benchmark::benchmark_main ptn_warnings)
   if(PTN_BUILD_TESTS)
-    add_test(NAME bench_kernels_smoke COMMAND ptn-bench-kernels --benchmark_min_time=0.01
-             --benchmark_repetitions=1)
-    set_tests_properties(bench_kernels_smoke PROPERTIES ENVIRONMENT PTN_VALIDATION=0
+    add_test(NAME bench_kernels_smoke COMMAND ptn-bench-kernels --benchmark_min_time=0.01)
+    set_tests_properties(bench_kernels_smoke PROPERTIES ENVIRONMENT "PTN_VALIDATION=0;PTN_BENCH_REPETITIONS=1"
                          FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 600)
   endif()
 endif()

@@ -19,8 +19,11 @@ GemmVariant resolve(const rt::Context& ctx, GemmVariant v) {
   return v;
 }
 
+// How the lanes variant may read A (kGemmALayout in gemm.glsl).
+enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
+
 // Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
-rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v) {
+rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout) {
   rt::KernelSpec spec;
   if (v == GemmVariant::Tiled) {
     spec.workgroup = {16, 16, 1};
@@ -29,7 +32,7 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v) {
   } else {
     spec.workgroup = {std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64), 1, 1};
     spec.workgroup[0] = std::min(spec.workgroup[0], ctx.limits().max_workgroup_invocations);
-    spec.constants = {{3, 0}, {4, 1}};
+    spec.constants = {{3, 0}, {4, 1}, {5, layout}};
     spec.shared_memory = 2 * sizeof(float);
   }
   return spec;
@@ -76,7 +79,7 @@ std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.
 void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                    std::uint64_t K, std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work,
                    const std::string& name) {
-  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : 1;
+  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : 4;  // k per loop iteration
   const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
   const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
   const auto groups = gemm_groups(k, v, m, n);
@@ -104,7 +107,9 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
                  rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o) {
   check_geometry("conv_gather", geo);
   const GemmVariant v = resolve(g.context(), o.variant);
-  const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v));
+  // A = weight [small_c][large_c * taps], contiguous along k.
+  const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongK : kAScalar;
+  const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v, layout));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
@@ -118,7 +123,9 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   check_geometry("conv_scatter", geo);
   rt::Context& ctx = g.context();
   const GemmVariant v = resolve(ctx, o.variant);
-  const rt::Kernel& gemm = ctx.kernel(shaders::conv_col, gemm_spec(ctx, v));
+  // A = weight [small_c][large_c * taps] read transposed, contiguous along m.
+  const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
+  const rt::Kernel& gemm = ctx.kernel(shaders::conv_col, gemm_spec(ctx, v, layout));
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
@@ -149,7 +156,11 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
                       rt::BufferView grad, const ConvOptions& o) {
   check_geometry("conv_weight_grad", geo);
   const GemmVariant v = resolve(g.context(), o.variant);
-  const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v));
+  // A = small [batch][small_c][positions] with k = (batch, position): contiguous along
+  // k within a batch when positions are a multiple of 4, along m with one position.
+  const std::uint64_t S = geo.small_size();
+  const ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
+  const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v, layout));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
                 {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // col[(lc, tap)][(b, s)] = sum_sc W[sc][lc][tap] * small[b][sc][s]: the first half of
 // conv2d backward-data and conv_transpose3d forward (conv_col2im sums the taps).
 // With CONV_FLAG_DIRECT (1x1x1 kernel, stride 1, no pad) it writes large[b][lc][s].
@@ -29,7 +30,8 @@ GemmCol gemm_col(uint n) {
 bool gemm_col_valid(GemmCol c) { return c.valid; }
 GemmK gemm_k(uint k) { return GemmK(k * conv_small_size()); }
 
-float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[k * GEMM_M + m] : 0.0; }
+uint gemm_a_index(uint m, uint k) { return k * GEMM_M + m; }
+float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[gemm_a_index(m, k)] : 0.0; }
 float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
 
 void gemm_store(uint m, GemmCol c, float acc) {

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // out_small[b][sc][s] = act(bias[sc] + sum_{lc, tap} W[sc][lc][tap] * large[b][lc][s*stride - pad + tap]).
 // conv2d forward, conv_transpose3d backward-data, linear forward.
 #include "kernel.glsl"
@@ -33,7 +34,8 @@ GemmK gemm_k(uint k) {
   return GemmK((k / T) * conv_large_size(), ivec3(conv_unflatten(k % T, pc.p.k_h, pc.p.k_w)));
 }
 
-float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[m * GEMM_K + k] : 0.0; }
+uint gemm_a_index(uint m, uint k) { return m * GEMM_K + k; }
+float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[gemm_a_index(m, k)] : 0.0; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(c.origin + k.tap);

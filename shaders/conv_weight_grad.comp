@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 // dW[sc][lc][tap] (+)= sum_{b, s} small[b][sc][s] * large[b][lc][s*stride - pad + tap]:
 // the weight gradient of conv2d (small = dy, large = x), conv_transpose3d
 // (small = x, large = dy) and linear.
@@ -34,10 +35,11 @@ GemmK gemm_k(uint k) {
                conv_origin(conv_unflatten(s, pc.p.small_h, pc.p.small_w)));
 }
 
-float gemm_a(uint m, uint k) {
+uint gemm_a_index(uint m, uint k) {
   const uint S = conv_small_size();
-  return m < GEMM_M ? small[(k / S) * pc.p.small_c * S + m * S + k % S] : 0.0;
+  return (k / S) * pc.p.small_c * S + m * S + k % S;
 }
+float gemm_a(uint m, uint k) { return m < GEMM_M ? small[gemm_a_index(m, k)] : 0.0; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(k.origin + c.tap);

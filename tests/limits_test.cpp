@@ -101,10 +101,10 @@ TEST(Limits, LavapipeLoopLimitIsKnown) {
   EXPECT_EQ(ctx.limits().max_loop_iterations, 65535u);
 }
 
-// With at most 40 loop iterations per invocation, a 100-long dot product runs in
+// With at most 10 loop iterations per invocation, a 100-long dot product runs in
 // parts that accumulate, with bias and activation applied once, at the end.
 TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
-  rt::Context ctx(lowered("loop_iterations=40"));
+  rt::Context ctx(lowered("loop_iterations=10"));
   const nn::Shape xs{3, 100}, ws{20, 100};
   const auto x = random_floats(300, 1), w = random_floats(2000, 2), b = random_floats(20, 3);
   nn::Tensor tx(ctx, xs, "x"), tw(ctx, ws, "w"), tb(ctx, {20}, "b"), ty(ctx, {3, 20}, "y"), tdw(ctx, ws, "dw");
@@ -116,7 +116,7 @@ TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
     nn::linear_forward(g, tx, tw, tb, ty, {nn::FusedActivation::Tanh, v});
     g.run();
     if (v == nn::GemmVariant::Lanes) {
-      EXPECT_EQ(g.node_count(), 5u);  // parts of 20 k: half the limit
+      EXPECT_EQ(g.node_count(), 5u);  // parts of 20 k: half the limit, 4 k per iteration
     }
     EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
                      nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::FusedActivation::Tanh)),

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <vector>
 
 #include "runtime/context.h"
@@ -45,9 +46,12 @@ inline void run_timed(benchmark::State& state, rt::Graph& graph) {
   }
 }
 
-// Manual time, 5 repetitions, aggregates with min (best time) and max (best rate).
+// Manual time, PTN_BENCH_REPETITIONS repetitions (default 5; the CI smoke test uses 1),
+// aggregates with min (best time) and max (best rate).
 inline void repeated(benchmark::internal::Benchmark* b) {
-  b->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+  const char* env = std::getenv("PTN_BENCH_REPETITIONS");
+  const int repetitions = env ? std::max(1, std::atoi(env)) : 5;
+  b->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(repetitions)->ReportAggregatesOnly(true);
   b->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
   b->ComputeStatistics("max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
 }
