@@ -18,6 +18,8 @@ set_tests_properties(selfcheck_from_root PROPERTIES PASS_REGULAR_EXPRESSION "sel
 add_test(NAME selfcheck_lowered_limits COMMAND $<TARGET_FILE:ptn-selfcheck> --validation --size 300001
   --limits workgroup_count=7,invocations=32,shared_memory=1K,storage_buffer_range=2M)
 set_tests_properties(selfcheck_lowered_limits PROPERTIES PASS_REGULAR_EXPRESSION "self-check passed")
+add_test(NAME selfcheck_kernels COMMAND $<TARGET_FILE:ptn-selfcheck> --check --validation)
+set_tests_properties(selfcheck_kernels PROPERTIES PASS_REGULAR_EXPRESSION "all kernels agree with their CPU references")
 add_test(NAME selfcheck_lists_devices COMMAND $<TARGET_FILE:ptn-selfcheck> --list-devices)
 set_tests_properties(selfcheck_lists_devices PROPERTIES PASS_REGULAR_EXPRESSION "workgroup count.*storage buffer range")
 # A libvulkan.so.1 without entry points, found first through LD_LIBRARY_PATH.

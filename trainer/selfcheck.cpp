@@ -7,6 +7,7 @@
 
 #include "nn/axpy.h"
 #include "nn/fill.h"
+#include "nn/kernel_check.h"
 #include "nn/reduce_sum.h"
 #include "runtime/context.h"
 #include "runtime/error.h"
@@ -19,6 +20,24 @@ int list_devices(bool validation) {
   options.validation = validation;
   ptn::rt::Instance instance(options);
   for (const auto& d : instance.devices()) std::printf("%s\n", ptn::rt::describe(d).c_str());
+  return 0;
+}
+
+// Every kernel against its CPU reference, one line each.
+int check_kernels(const ptn::rt::ContextOptions& options) {
+  ptn::rt::Context ctx(options);
+  std::printf("device %s\n", ptn::rt::describe(ctx.info()).c_str());
+  int failed = 0;
+  for (const auto& c : ptn::nn::check_kernels(ctx)) {
+    std::printf("%-34s %-6s relative error %.2e (tolerance %.0e) %s\n", c.kernel.c_str(), c.variant.c_str(), c.error,
+                c.tolerance, c.passed() ? "ok" : "FAILED");
+    failed += !c.passed();
+  }
+  if (failed) {
+    std::fprintf(stderr, "error: %d kernel checks failed on %s\n", failed, ctx.info().name.c_str());
+    return 1;
+  }
+  std::printf("all kernels agree with their CPU references\n");
   return 0;
 }
 
@@ -69,11 +88,12 @@ int self_check(const ptn::rt::ContextOptions& options, std::uint32_t n, int repl
 int main(int argc, char** argv) {
   CLI::App app("ptn-selfcheck: checks that this machine's Vulkan device runs the PTN kernels");
   ptn::rt::ContextOptions options;
-  bool list = false;
+  bool list = false, check = false;
   std::uint32_t n = 1u << 20;
   int replays = 3;
   std::string limits;
   app.add_flag("--list-devices", list, "list every Vulkan device with its limits and exit");
+  app.add_flag("--check", check, "run every kernel on the device and compare it with its CPU reference");
   app.add_option("--device", options.device, "device index or name substring (default: $PTN_DEVICE, else the best)");
   app.add_flag("--validation", options.validation, "enable the validation layer with synchronization checks");
   app.add_option("--limits", limits, "lower device limits, e.g. workgroup_count=65535,storage_buffer_range=64M");
@@ -83,7 +103,7 @@ int main(int argc, char** argv) {
   try {
     if (list) return list_devices(options.validation);
     options.limits = ptn::rt::LimitOverrides::parse(limits);
-    return self_check(options, n, replays);
+    return check ? check_kernels(options) : self_check(options, n, replays);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
