@@ -1,6 +1,6 @@
 #include "nn/conv2d.h"
 
-#include "nn/activation_reference.h"
+#include "nn/activation.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
@@ -65,7 +65,7 @@ void conv2d_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& 
   check_shape("conv2d_backward_data", "dy", dy, conv2d_output_shape(dx.shape, w.shape, p));
   check_shape("conv2d_backward_data", "dx", dx, dx.shape);
   ConvOptions o = options(p, "conv2d_backward_data");
-  o.activation = FusedActivation::None;
+  o.activation = Activation::None;
   conv_scatter(g, geo, w.view, dy.view, {}, dx.view, o);
 }
 
@@ -75,7 +75,7 @@ void conv2d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
   check_shape("conv2d_backward_weight", "dy", dy, conv2d_output_shape(x.shape, dw.shape, p));
   check_shape("conv2d_backward_weight", "dweight", dw, dw.shape);
   ConvOptions o = options(p, "conv2d_backward_weight", accumulate);
-  o.activation = FusedActivation::None;
+  o.activation = Activation::None;
   conv_weight_grad(g, geo, dy.view, x.view, dw.view, o);
   if (db.view.buffer) {
     check_shape("conv2d_backward_weight", "dbias", db, {dw.shape[0]});

@@ -93,7 +93,7 @@ void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64
     }
     if (i + 1 < parts) {
       p.flags &= ~CONV_FLAG_BIAS;
-      p.activation = ACTIVATION_NONE;
+      p.activation = shader::kActivationNone;
     }
     const double share = double(p.k_count) / double(K);
     g.dispatch(k, groups, args, p, {work.flops * share, work.bytes * share},
@@ -130,7 +130,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
-                      geo.small == geo.large && bias.buffer == nullptr && o.activation == FusedActivation::None;
+                      geo.small == geo.large && bias.buffer == nullptr && o.activation == Activation::None;
   if (direct) {
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},

@@ -8,12 +8,11 @@
 #include <cstdint>
 #include <string>
 
+#include "nn/activation.h"
 #include "runtime/graph.h"
 
 namespace ptn::nn {
 
-// The activation fused into a kernel's output.
-enum class FusedActivation : std::uint32_t { None = 0, Relu = 1, Sigmoid = 2, Tanh = 3 };
 
 // How the GEMM core runs: Auto picks Lanes on CPU devices and Tiled on GPUs.
 enum class GemmVariant { Auto, Lanes, Tiled };
@@ -32,7 +31,7 @@ struct ConvGeometry {
 };
 
 struct ConvOptions {
-  FusedActivation activation = FusedActivation::None;
+  Activation activation = Activation::None;
   bool accumulate = false;  // add to the output instead of overwriting it
   GemmVariant variant = GemmVariant::Auto;
   std::string name;         // node name in profiles

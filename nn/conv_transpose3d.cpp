@@ -1,6 +1,6 @@
 #include "nn/conv_transpose3d.h"
 
-#include "nn/activation_reference.h"
+#include "nn/activation.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {

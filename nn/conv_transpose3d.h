@@ -15,7 +15,7 @@ namespace ptn::nn {
 
 struct ConvTranspose3dParams {
   Dims3 stride{1, 1, 1}, padding{0, 0, 0}, output_padding{0, 0, 0};  // (d, h, w)
-  FusedActivation activation = FusedActivation::None;                // of the forward output
+  Activation activation = Activation::None;                // of the forward output
   GemmVariant variant = GemmVariant::Auto;
 };
 

@@ -48,7 +48,7 @@ void check_conv2d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
   Conv2dParams p;
   p.stride = {2, 1};
   p.padding = {1, 2};
-  p.activation = FusedActivation::Relu;
+  p.activation = Activation::Relu;
   p.variant = v;
   const Shape ys = conv2d_output_shape(xs, ws, p);
   Input x(ctx, xs, 1), w(ctx, ws, 2), b(ctx, {ws[0]}, 3), dy(ctx, ys, 4);
@@ -72,7 +72,7 @@ void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelC
   p.stride = {2, 1, 3};
   p.padding = {1, 0, 1};
   p.output_padding = {1, 0, 2};
-  p.activation = FusedActivation::Sigmoid;
+  p.activation = Activation::Sigmoid;
   p.variant = v;
   const Shape ys = conv_transpose3d_output_shape(xs, ws, p);
   Input x(ctx, xs, 5), w(ctx, ws, 6), b(ctx, {ws[1]}, 7), dy(ctx, ys, 8);
@@ -95,7 +95,7 @@ void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelC
 
 void check_linear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
   const Shape xs{6, 100}, ws{37, 100};
-  const LinearParams p{FusedActivation::Tanh, v};
+  const LinearParams p{Activation::Tanh, v};
   Input x(ctx, xs, 9), w(ctx, ws, 10), b(ctx, {ws[0]}, 11), dy(ctx, {6, 37}, 12);
   Tensor y(ctx, {6, 37}, "y"), dx(ctx, xs, "dx"), dw(ctx, ws, "dw");
   rt::Graph g(ctx);

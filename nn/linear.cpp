@@ -1,6 +1,6 @@
 #include "nn/linear.h"
 
-#include "nn/activation_reference.h"
+#include "nn/activation.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
@@ -64,7 +64,7 @@ void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
 
 std::vector<double> linear_forward_reference(const std::vector<double>& x, const Shape& xs,
                                              const std::vector<double>& w, const Shape& ws,
-                                             const std::vector<double>& bias, FusedActivation a) {
+                                             const std::vector<double>& bias, Activation a) {
   std::vector<double> y(std::size_t{xs[0]} * ws[0]);
   for (std::uint32_t b = 0; b < xs[0]; ++b)
     for (std::uint32_t o = 0; o < ws[0]; ++o) {

@@ -12,7 +12,7 @@
 namespace ptn::nn {
 
 struct LinearParams {
-  FusedActivation activation = FusedActivation::None;
+  Activation activation = Activation::None;
   GemmVariant variant = GemmVariant::Auto;
 };
 
@@ -28,7 +28,7 @@ void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
 // CPU references in double precision.
 std::vector<double> linear_forward_reference(const std::vector<double>& x, const Shape& xs,
                                              const std::vector<double>& w, const Shape& ws,
-                                             const std::vector<double>& bias, FusedActivation a);
+                                             const std::vector<double>& bias, Activation a);
 std::vector<double> linear_backward_data_reference(const std::vector<double>& dy, const Shape& xs,
                                                    const std::vector<double>& w, const Shape& ws);
 std::vector<double> linear_backward_weight_reference(const std::vector<double>& x, const Shape& xs,

@@ -10,6 +10,10 @@
 namespace ptn::nn {
 namespace {
 
+// vec4s each invocation adds before the tree (64 floats), which amortises the tree and
+// the workgroup: on lavapipe 147456 floats take 0.19 ms instead of 1.1 with one each.
+constexpr std::uint32_t kVec4PerInvocation = 16;
+
 // Workgroup of up to 256; shared slots for the smallest subgroup size the device may use.
 rt::KernelSpec reduce_spec(const rt::Context& context) {
   const rt::Limits& l = context.limits();
@@ -17,15 +21,18 @@ rt::KernelSpec reduce_spec(const rt::Context& context) {
   const std::uint32_t wg = std::min<std::uint32_t>(256, l.max_workgroup_invocations);
   const std::uint32_t slots = std::max<std::uint32_t>(1, wg / std::max<std::uint32_t>(1, l.min_subgroup_size));
   spec.workgroup = {wg, 1, 1};
-  spec.constants = {{3, slots}};
+  spec.constants = {{3, slots}, {4, kVec4PerInvocation}};
   spec.shared_memory = slots * sizeof(float);
   return spec;
 }
 
+// Inputs one workgroup sums.
+std::uint32_t group_span(const rt::KernelSpec& spec) { return spec.workgroup[0] * 4 * kVec4PerInvocation; }
+
 // Sizes of the partial-sum arrays of each pass but the last, which writes `out`.
-std::vector<std::uint32_t> pass_sizes(std::uint32_t count, std::uint32_t wg) {
+std::vector<std::uint32_t> pass_sizes(std::uint32_t count, std::uint32_t span) {
   std::vector<std::uint32_t> sizes;
-  for (std::uint32_t n = (count + wg - 1) / wg; n > 1; n = (n + wg - 1) / wg) sizes.push_back(n);
+  for (std::uint32_t n = (count + span - 1) / span; n > 1; n = (n + span - 1) / span) sizes.push_back(n);
   return sizes;
 }
 
@@ -38,7 +45,7 @@ std::uint64_t align_floats(std::uint64_t floats, std::uint64_t alignment_bytes) 
 
 std::uint64_t reduce_sum_scratch_bytes(const rt::Context& context, std::uint32_t count) {
   std::uint64_t floats = 0;
-  for (std::uint32_t n : pass_sizes(count, reduce_spec(context).workgroup[0]))
+  for (std::uint32_t n : pass_sizes(count, group_span(reduce_spec(context))))
     floats += align_floats(n, context.limits().min_storage_buffer_offset_alignment);
   return std::max<std::uint64_t>(floats, 1) * sizeof(float);
 }
@@ -51,11 +58,10 @@ void reduce_sum(rt::Graph& graph, rt::BufferView x, std::uint32_t count, rt::Buf
     throw rt::Error("reduce_sum: scratch of " + std::to_string(scratch.size) + " bytes, " +
                     std::to_string(reduce_sum_scratch_bytes(context, count)) + " needed");
   const rt::Kernel& k = context.kernel(shaders::reduce_sum, reduce_spec(context));
-  const std::uint32_t wg = k.workgroup()[0];
   rt::BufferView src = x;
   std::uint32_t n = count;
   std::uint64_t offset = scratch.offset;
-  for (std::uint32_t partials : pass_sizes(count, wg)) {
+  for (std::uint32_t partials : pass_sizes(count, group_span(k.spec()))) {
     const rt::BufferView dst{scratch.buffer, offset, partials * sizeof(float)};
     graph.dispatch(k, {partials, 1, 1}, {rt::in(src), rt::out(dst)}, shader::ReduceSumPush{n},
                    {double(n), 4.0 * n}, "reduce_sum");

@@ -19,7 +19,7 @@ struct ConvPush {
   uint k_d, k_h, k_w;
   uint s_d, s_h, s_w;
   uint p_d, p_h, p_w;
-  uint activation;  // ACTIVATION_* of the output (forward kernels)
+  uint activation;  // kActivation* of the output (forward kernels; activation.h)
   uint flags;       // CONV_FLAG_*
   uint k_begin;     // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
   uint k_count;     // this dispatch adds (lavapipe caps loops at 65535 iterations)
@@ -30,9 +30,5 @@ PTN_SHADER_NAMESPACE_END
 #define CONV_FLAG_ACCUMULATE 2u  // out = act(out + sum + bias) instead of act(sum + bias)
 #define CONV_FLAG_DIRECT 4u      // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
 
-#define ACTIVATION_NONE 0u
-#define ACTIVATION_RELU 1u
-#define ACTIVATION_SIGMOID 2u
-#define ACTIVATION_TANH 3u
 
 #endif

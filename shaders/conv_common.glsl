@@ -1,4 +1,5 @@
 // Index math shared by the convolution kernels (see conv.h for the geometry).
+#include "activation.glsl"
 #include "conv.h"
 
 PTN_PUSH(ConvPush)
@@ -7,14 +8,9 @@ uint conv_small_size() { return pc.p.small_d * pc.p.small_h * pc.p.small_w; }
 uint conv_large_size() { return pc.p.large_d * pc.p.large_h * pc.p.large_w; }
 uint conv_taps() { return pc.p.k_d * pc.p.k_h * pc.p.k_w; }
 
-float conv_activate(float x) {
-  switch (pc.p.activation) {
-    case ACTIVATION_RELU: return max(x, 0.0);
-    case ACTIVATION_SIGMOID: return 1.0 / (1.0 + exp(-x));
-    case ACTIVATION_TANH: return tanh(x);
-    default: return x;
-  }
-}
+// A push constant rather than activation.glsl's usual specialization constant: the
+// parts of a split sum (see gemm.glsl) use one pipeline and activate only in the last.
+float conv_activate(float x) { return activation_apply(pc.p.activation, x); }
 
 #define GEMM_K_BEGIN pc.p.k_begin
 #define GEMM_K_END (pc.p.k_begin + pc.p.k_count)

@@ -14,7 +14,7 @@ struct Case {
 };
 
 nn::Conv2dParams params(std::uint32_t sh, std::uint32_t sw, std::uint32_t ph, std::uint32_t pw,
-                        nn::FusedActivation a = nn::FusedActivation::None) {
+                        nn::Activation a = nn::Activation::None) {
   nn::Conv2dParams p;
   p.stride = {sh, sw};
   p.padding = {ph, pw};
@@ -25,7 +25,7 @@ nn::Conv2dParams params(std::uint32_t sh, std::uint32_t sw, std::uint32_t ph, st
 // The paper's encoder layers (at batch 1 and 2 to keep the double reference quick),
 // and odd shapes: sizes that are no multiple of any tile, every stride/padding mix.
 std::vector<Case> cases() {
-  using A = nn::FusedActivation;
+  using A = nn::Activation;
   return {
       {{6, 3, 64, 64}, {64, 3, 5, 5}, params(2, 2, 2, 2, A::Relu)},      // conv1
       {{2, 64, 32, 32}, {128, 64, 5, 5}, params(2, 2, 2, 2, A::Relu)},   // conv2
@@ -102,7 +102,7 @@ TEST(Conv2dReference, BackwardMatchesFiniteDifferences) {
 
 TEST_F(Conv2dTest, RepeatedRunsAreBitIdentical) {
   const nn::Shape xs{2, 8, 12, 12}, ws{16, 8, 5, 5};
-  const nn::Conv2dParams p = params(2, 2, 2, 2, nn::FusedActivation::Relu);
+  const nn::Conv2dParams p = params(2, 2, 2, 2, nn::Activation::Relu);
   const nn::Shape ys = nn::conv2d_output_shape(xs, ws, p);
   nn::Tensor x(ctx(), xs, "x"), w(ctx(), ws, "w"), y(ctx(), ys, "y"), dx(ctx(), xs, "dx"), dw(ctx(), ws, "dw");
   ctx().upload(x.buffer(), random_floats(nn::numel(xs), 8));

@@ -14,7 +14,7 @@ struct Case {
 };
 
 nn::ConvTranspose3dParams params(nn::Dims3 stride, nn::Dims3 pad, nn::Dims3 out_pad = {0, 0, 0},
-                                 nn::FusedActivation a = nn::FusedActivation::None) {
+                                 nn::Activation a = nn::Activation::None) {
   nn::ConvTranspose3dParams p;
   p.stride = stride;
   p.padding = pad;
@@ -26,7 +26,7 @@ nn::ConvTranspose3dParams params(nn::Dims3 stride, nn::Dims3 pad, nn::Dims3 out_
 // The paper's decoder layers (reduced channels or batch where the double
 // reference would be slow) and odd shapes with every stride/padding mix.
 std::vector<Case> cases() {
-  using A = nn::FusedActivation;
+  using A = nn::Activation;
   return {
       {{2, 64, 3, 3, 3}, {64, 32, 4, 4, 4}, params({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, A::Relu)},  // deconv1 3 -> 6
       {{1, 32, 6, 6, 6}, {32, 24, 5, 5, 5}, params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, A::Relu)},  // deconv2 6 -> 15
@@ -109,7 +109,7 @@ TEST(ConvTranspose3dReference, BackwardMatchesFiniteDifferences) {
 
 TEST_F(VkTest, ConvTranspose3dRepeatedRunsAreBitIdentical) {
   const nn::Shape xs{2, 8, 4, 4, 4}, ws{8, 4, 5, 5, 5};
-  nn::ConvTranspose3dParams p = params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, nn::FusedActivation::Relu);
+  nn::ConvTranspose3dParams p = params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, nn::Activation::Relu);
   const nn::Shape ys = nn::conv_transpose3d_output_shape(xs, ws, p);
   nn::Tensor x(ctx(), xs, "x"), w(ctx(), ws, "w"), y(ctx(), ys, "y"), dx(ctx(), xs, "dx"), dw(ctx(), ws, "dw");
   ctx().upload(x.buffer(), random_floats(nn::numel(xs), 8));

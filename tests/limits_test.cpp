@@ -113,13 +113,13 @@ TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
   ctx.upload(tb.buffer(), b);
   for (auto v : {nn::GemmVariant::Lanes, nn::GemmVariant::Tiled}) {
     rt::Graph g(ctx);
-    nn::linear_forward(g, tx, tw, tb, ty, {nn::FusedActivation::Tanh, v});
+    nn::linear_forward(g, tx, tw, tb, ty, {nn::Activation::Tanh, v});
     g.run();
     if (v == nn::GemmVariant::Lanes) {
       EXPECT_EQ(g.node_count(), 5u);  // parts of 20 k: half the limit, 4 k per iteration
     }
     EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
-                     nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::FusedActivation::Tanh)),
+                     nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::Activation::Tanh)),
               1e-6);
   }
   EXPECT_TRUE(ctx.instance().take_validation_messages().empty());

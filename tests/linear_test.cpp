@@ -8,7 +8,7 @@ namespace {
 
 class LinearTest : public VkTest {
  protected:
-  void check_case(nn::Shape xs, nn::Shape ws, nn::FusedActivation a, nn::GemmVariant variant) {
+  void check_case(nn::Shape xs, nn::Shape ws, nn::Activation a, nn::GemmVariant variant) {
     SCOPED_TRACE("x " + nn::to_string(xs) + " w " + nn::to_string(ws));
     const nn::LinearParams p{a, variant};
     const nn::Shape ys{xs[0], ws[0]};
@@ -40,7 +40,7 @@ class LinearTest : public VkTest {
   }
 
   void check_all(nn::GemmVariant v) {
-    using A = nn::FusedActivation;
+    using A = nn::Activation;
     check_case({6, 16384}, {1024, 16384}, A::Relu, v);  // fc1
     check_case({6, 1024}, {1024, 1024}, A::Relu, v);    // fc2
     check_case({6, 512}, {13824, 512}, A::Relu, v);     // decoder fc
@@ -57,7 +57,7 @@ TEST(LinearReference, BackwardMatchesFiniteDifferences) {
   const nn::Shape xs{3, 5}, ws{4, 5};
   auto x = to_double(random_floats(15, 5)), w = to_double(random_floats(20, 6));
   const auto r = to_double(random_floats(12, 7));
-  auto loss = [&] { return dot(r, nn::linear_forward_reference(x, xs, w, ws, {}, nn::FusedActivation::None)); };
+  auto loss = [&] { return dot(r, nn::linear_forward_reference(x, xs, w, ws, {}, nn::Activation::None)); };
   const auto dx = nn::linear_backward_data_reference(r, xs, w, ws);
   const auto dw = nn::linear_backward_weight_reference(x, xs, r, ws);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(central_difference(loss, x, i), dx[i], 1e-8) << i;

@@ -23,7 +23,7 @@ void BM_conv2d(benchmark::State& state, Direction dir) {
   nn::Conv2dParams p;
   p.stride = {2, 2};
   p.padding = {2, 2};
-  p.activation = nn::FusedActivation::Relu;
+  p.activation = nn::Activation::Relu;
   const nn::Shape ys = nn::conv2d_output_shape(l.x, l.w, p);
   nn::Tensor x(ctx, l.x, "x"), w(ctx, l.w, "w"), b(ctx, {l.w[0]}, "b"), y(ctx, ys, "y");
   ctx.upload(x.buffer(), std::vector<float>(x.numel(), 0.5f));

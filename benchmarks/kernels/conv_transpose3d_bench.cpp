@@ -24,7 +24,7 @@ void BM_conv_transpose3d(benchmark::State& state, Direction dir) {
   nn::ConvTranspose3dParams p;
   p.stride = {l.stride, l.stride, l.stride};
   p.padding = {l.pad, l.pad, l.pad};
-  p.activation = nn::FusedActivation::Relu;
+  p.activation = nn::Activation::Relu;
   const nn::Shape ys = nn::conv_transpose3d_output_shape(l.x, l.w, p);
   nn::Tensor x(ctx, l.x, "x"), w(ctx, l.w, "w"), b(ctx, {l.w[1]}, "b"), y(ctx, ys, "y");
   ctx.upload(x.buffer(), std::vector<float>(x.numel(), 0.5f));

@@ -22,7 +22,7 @@ void BM_linear(benchmark::State& state, Direction dir) {
   ctx.upload(x.buffer(), std::vector<float>(x.numel(), 0.5f));
   ctx.upload(w.buffer(), std::vector<float>(w.numel(), 0.01f));
   rt::Graph g(ctx);
-  const nn::LinearParams p{nn::FusedActivation::Relu};
+  const nn::LinearParams p{nn::Activation::Relu};
   if (dir == kForward) nn::linear_forward(g, x, w, b, y, p);
   if (dir == kBackwardData) nn::linear_backward_data(g, y, w, x, p);
   if (dir == kBackwardWeight) nn::linear_backward_weight(g, x, y, w, b, p);

@@ -1,0 +1,31 @@
+#include "nn/scale.h"
+
+#include "nn/launch.h"
+#include "ptn_nn_shaders.h"
+#include "runtime/error.h"
+#include "shaders/scale.h"
+
+namespace ptn::nn {
+
+void scale(rt::Graph& graph, const TensorView& x, const TensorView& y, float alpha) {
+  check_shape("scale", "x", x, x.shape);
+  check_shape("scale", "y", y, x.shape);
+  // A partial overlap would let one invocation overwrite another's input.
+  if (!in_place_or_disjoint(x.view, y.view, x.bytes()))
+    throw rt::Error("scale: x and y overlap without being the same view; pass one view for in place");
+  const auto n = static_cast<std::uint32_t>(x.numel());
+  const rt::Kernel& k = graph.context().kernel(shaders::scale, elementwise_spec(graph.context()));
+  graph.dispatch(k, k.groups_for({(n + 3) / 4, 1, 1}), {rt::in(x.view), rt::out(y.view)}, shader::ScalePush{n, alpha},
+                 {1.0 * n, 8.0 * n});
+}
+
+void scale_reference(float alpha, std::span<const float> x, std::span<float> y) {
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = alpha * x[i];
+}
+
+bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& b, std::uint64_t bytes) {
+  if (a.buffer != b.buffer || a.offset == b.offset) return true;
+  return a.offset + bytes <= b.offset || b.offset + bytes <= a.offset;
+}
+
+}  // namespace ptn::nn

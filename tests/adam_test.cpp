@@ -1,0 +1,158 @@
+// Adam against the double-precision reference over several steps (L2 and decoupled
+// weight decay), determinism, hyperparameters changed between replays of one recorded
+// graph, updates split under a small storage buffer range, and errors.
+#include <cmath>
+#include <cstring>
+
+#include "nn/adam.h"
+#include "vk_test.h"
+
+namespace ptn::test {
+namespace {
+
+using nn::WeightDecay;
+
+struct Adam {
+  nn::Tensor param, grad, m, v;
+  rt::Buffer hyper;
+};
+
+class AdamTest : public VkTest {
+ protected:
+  Adam make(rt::Context& c, const nn::Shape& s, const std::vector<float>& p0) {
+    Adam a{{c, s, "param"}, {c, s, "grad"}, {c, s, "m"}, {c, s, "v"},
+           c.buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper")};
+    c.upload(a.param.buffer(), p0);
+    c.upload(a.m.buffer(), std::vector<float>(p0.size(), 0.0f));
+    c.upload(a.v.buffer(), std::vector<float>(p0.size(), 0.0f));
+    return a;
+  }
+
+  // `steps` steps on one recorded graph, a new gradient uploaded before each; returns param.
+  std::vector<float> run(rt::Context& c, const nn::Shape& s, const nn::AdamConfig& config, WeightDecay decay,
+                         int steps, std::size_t* launches = nullptr) {
+    const std::size_t n = nn::numel(s);
+    Adam a = make(c, s, random_floats(n, 1));
+    rt::Graph g(c);
+    nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, decay);
+    if (launches) *launches = g.node_count();
+    for (int t = 1; t <= steps; ++t) {
+      c.upload(a.grad.buffer(), random_floats(n, 100 + t));
+      nn::adam_write_step(c, a.hyper, config, t);
+      g.run();
+    }
+    return c.download<float>(a.param.buffer());
+  }
+
+  static std::vector<double> reference(const nn::Shape& s, const nn::AdamConfig& config, WeightDecay decay, int steps) {
+    const std::size_t n = nn::numel(s);
+    auto p = to_double(random_floats(n, 1));
+    std::vector<double> m(n, 0.0), v(n, 0.0);
+    for (int t = 1; t <= steps; ++t)
+      nn::adam_reference(config, decay, t, to_double(random_floats(n, 100 + t)), p, m, v);
+    return p;
+  }
+};
+
+// lr 1e-2 and weight decay 0.1 so that every term moves the parameters visibly.
+const nn::AdamConfig kConfig{.lr = 1e-2f, .weight_decay = 0.1f};
+
+TEST_F(AdamTest, MatchesTheReferenceOverSeveralSteps) {
+  const int steps = 10;
+  for (WeightDecay decay : {WeightDecay::L2, WeightDecay::Decoupled})
+    for (const nn::Shape& s : std::vector<nn::Shape>{{1}, {3, 5}, {64}, {10007}}) {
+      SCOPED_TRACE(nn::to_string(s) + (decay == WeightDecay::L2 ? " L2" : " decoupled"));
+      const auto got = run(ctx(), s, kConfig, decay, steps);
+      const auto want = reference(s, kConfig, decay, steps);
+      // Each step rounds p once, twice with decoupled decay (|p| < 2: 6e-8 each), plus lr
+      // times a ratio of magnitude about 1 (1e-2 * 4e-7): about 1e-7 a step, 1e-6 over 10.
+      for (std::size_t i = 0; i < want.size(); ++i) ASSERT_NEAR(got[i], want[i], 1e-6) << i;
+    }
+}
+
+TEST_F(AdamTest, PtnDefaultsMatchTheReference) {
+  const nn::Shape s{4099};
+  const auto got = run(ctx(), s, {}, WeightDecay::L2, 5);
+  const auto want = reference(s, {}, WeightDecay::L2, 5);
+  // lr 1e-4: the rounding of p (6e-8 a step) dominates: within 4e-7 over 5 steps.
+  for (std::size_t i = 0; i < want.size(); ++i) ASSERT_NEAR(got[i], want[i], 4e-7) << i;
+}
+
+TEST_F(AdamTest, RepeatedRunsAreBitIdentical) {
+  const nn::Shape s{10007};
+  for (WeightDecay decay : {WeightDecay::L2, WeightDecay::Decoupled}) {
+    const auto a = run(ctx(), s, kConfig, decay, 3), b = run(ctx(), s, kConfig, decay, 3);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * 4), 0);
+  }
+}
+
+// One recorded graph; lr changed in the buffer between its replays.
+TEST_F(AdamTest, ChangingTheLearningRateBetweenReplaysTakesEffect) {
+  const nn::Shape s{1000};
+  const std::size_t n = 1000;
+  const auto p0 = random_floats(n, 1), g1 = random_floats(n, 2), g2 = random_floats(n, 3), g3 = random_floats(n, 4);
+  Adam a = make(ctx(), s, p0);
+  rt::Graph g(ctx());
+  nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, WeightDecay::Decoupled);
+  g.record();
+  nn::AdamConfig c = kConfig;
+  auto p = to_double(p0);
+  std::vector<double> m(n, 0.0), v(n, 0.0);
+  const std::vector<float> lrs{1e-2f, 0.0f, 5e-2f};
+  const std::vector<float>* grads[] = {&g1, &g2, &g3};
+  for (std::uint32_t t = 1; t <= 3; ++t) {
+    c.lr = lrs[t - 1];
+    const auto before = ctx().download<float>(a.param.buffer());
+    ctx().upload(a.grad.buffer(), *grads[t - 1]);
+    nn::adam_write_step(ctx(), a.hyper, c, t);
+    g.run();
+    nn::adam_reference(c, WeightDecay::Decoupled, t, to_double(*grads[t - 1]), p, m, v);
+    const auto got = ctx().download<float>(a.param.buffer());
+    if (c.lr == 0) {
+      EXPECT_EQ(got, before) << "lr 0 must leave the parameters as they are";
+    }
+    for (std::size_t i = 0; i < n; ++i) ASSERT_NEAR(got[i], p[i], 1e-6) << "step " << t << ", " << i;  // as above
+  }
+}
+
+TEST_F(AdamTest, WriteStepStoresTheStepAndItsBiasCorrections) {
+  rt::Buffer hyper = ctx().buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
+  nn::adam_write_step(ctx(), hyper, {}, 3);
+  shader::AdamHyper h;
+  ctx().download(hyper, &h);
+  EXPECT_EQ(h.step, 3u);
+  EXPECT_EQ(h.lr, 1e-4f);
+  EXPECT_EQ(h.weight_decay, 1e-3f);
+  const double b1 = 0.9f, b2 = 0.999f;
+  EXPECT_FLOAT_EQ(h.step_size, float(1e-4f * std::sqrt(1 - b2 * b2 * b2) / (1 - b1 * b1 * b1)));
+}
+
+// 50001 floats (195 KiB) under a 64 KiB storage buffer range: four launches, the last
+// ending in a partial vec4, and the same bits as one launch.
+TEST_F(AdamTest, LargeTensorsAreUpdatedInSeveralLaunches) {
+  rt::ContextOptions o = validated();
+  o.limits = rt::LimitOverrides::parse("storage_buffer_range=64K");
+  rt::Context small(o);
+  std::size_t launches = 0;
+  const nn::Shape s{50001};
+  const auto got = run(small, s, kConfig, WeightDecay::L2, 3, &launches);
+  EXPECT_EQ(launches, 4u);
+  EXPECT_EQ(got, run(ctx(), s, kConfig, WeightDecay::L2, 3));
+  expect_clean(small);
+}
+
+TEST_F(AdamTest, WrongArgumentsAreRejected) {
+  nn::Tensor p(ctx(), {10}, "p"), g(ctx(), {10}, "g"), m(ctx(), {10}, "m"), v(ctx(), {2, 5}, "v");
+  rt::Buffer hyper = ctx().buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
+  rt::Buffer tiny = ctx().buffer(16, rt::MemoryKind::Device, "tiny");
+  rt::Graph graph(ctx());
+  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, v, hyper); }), "adam: v has shape [2, 5], expected [10]");
+  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, m, tiny); }),
+            "adam: the hyperparameter buffer holds 16 bytes, " + std::to_string(nn::kAdamHyperBytes) + " needed");
+  EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {}, 0); }), "adam: steps are counted from 1");
+  EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {.beta2 = 1.0f}, 1); }),
+            "adam: betas must lie in [0, 1), got 0.900000 and 1.000000");
+}
+
+}  // namespace
+}  // namespace ptn::test
