@@ -3,11 +3,17 @@
 #include <cmath>
 #include <random>
 
+#include "nn/activation.h"
+#include "nn/adam.h"
 #include "nn/axpy.h"
 #include "nn/conv2d.h"
 #include "nn/conv_transpose3d.h"
+#include "nn/iou.h"
 #include "nn/linear.h"
+#include "nn/losses.h"
+#include "nn/perspective_projection.h"
 #include "nn/reduce_sum.h"
+#include "nn/scale.h"
 
 namespace ptn::nn {
 namespace {
@@ -126,6 +132,86 @@ void check_elementwise(rt::Context& ctx, std::vector<KernelCheck>& out) {
   out.push_back({"reduce_sum", "", rel_l2(ctx.download<float>(sum), {reduce_sum_reference(want)}), kTolerance});
 }
 
+// Projection of a smooth positive volume (away from ties) through 5 views.
+void check_projection(rt::Context& ctx, std::vector<KernelCheck>& out) {
+  const Shape vs{2, 1, 9, 11, 10};
+  std::vector<float> volume(numel(vs));
+  for (std::size_t i = 0; i < volume.size(); ++i) volume[i] = 0.5f + 0.4f * std::sin(0.37f * float(i));
+  const std::vector<View> views = view_set(5, 30.0, 40.0);
+  const Camera camera = camera_preset(CameraPreset::Contained);
+  const SamplingGrid grid = sampling_grid(camera, 7, 8, 6);
+  const std::vector<float> cameras = projection_cameras(camera, views, vs[0]);
+  const Shape ss{vs[0], 5, grid.height, grid.width};
+  Tensor tv(ctx, vs, "volume"), tc(ctx, {vs[0], 5, 4, 4}, "cameras"), ts(ctx, ss, "silhouettes"), tg(ctx, vs, "grad");
+  ctx.upload(tv.buffer(), volume);
+  ctx.upload(tc.buffer(), cameras);
+  Input gs(ctx, ss, 15);
+  rt::Graph g(ctx);
+  const rt::BufferView argmax = g.scratch(numel(ss) * sizeof(std::uint32_t), "argmax");
+  const rt::BufferView scratch = g.scratch(perspective_projection_backward_scratch_bytes(vs), "scratch");
+  perspective_projection_forward(g, tv, tc, grid, ts, argmax);
+  perspective_projection_backward(g, gs.tensor, argmax, tc, grid, scratch, tg);
+  g.run();
+  const auto ref = perspective_projection_forward_reference(wide(volume), vs, wide(cameras), 5, grid);
+  out.push_back({"perspective_projection_forward", "", rel_l2(ctx.download<float>(ts.buffer()), ref.silhouettes), 1e-5});
+  out.push_back({"perspective_projection_backward", "",
+                 rel_l2(ctx.download<float>(tg.buffer()),
+                        perspective_projection_backward_reference(wide(gs.host), ref.argmax, wide(cameras), 5, grid, vs)),
+                 1e-5});
+}
+
+void check_losses(rt::Context& ctx, std::vector<KernelCheck>& out) {
+  const Shape ps{2, 3, 5, 7}, ms{2, 4, 5, 7};
+  Input pred(ctx, ps, 16), masks(ctx, ms, 17), vpred(ctx, {2, 1, 3, 4, 5}, 18), vtarget(ctx, {2, 1, 3, 4, 5}, 19);
+  const std::vector<std::uint32_t> views{3, 0, 2};
+  rt::Buffer tviews = ctx.buffer(views.size() * sizeof(std::uint32_t), rt::MemoryKind::Device, "views");
+  ctx.upload(tviews, views);
+  Tensor grad(ctx, ps, "grad"), vgrad(ctx, {2, 1, 3, 4, 5}, "vgrad");
+  rt::Buffer loss = ctx.buffer(sizeof(float), rt::MemoryKind::Device, "loss");
+  rt::Buffer vloss = ctx.buffer(sizeof(float), rt::MemoryKind::Device, "vloss");
+  rt::Graph g(ctx);
+  projection_loss(g, pred.tensor, masks.tensor, tviews, grad, loss);
+  volume_loss(g, vpred.tensor, vtarget.tensor, vgrad, vloss);
+  g.run();
+  std::vector<double> want_grad(numel(ps)), want_vgrad(numel({2, 1, 3, 4, 5}));
+  const double want = projection_loss_reference(wide(pred.host), ps, masks.host, ms, views, 1.0, want_grad);
+  const double vwant = volume_loss_reference(wide(vpred.host), 2, vtarget.host, 1.0, want_vgrad);
+  out.push_back({"projection_loss", "", rel_l2(ctx.download<float>(grad.buffer()), want_grad), 1e-6});
+  out.push_back({"projection_loss value", "", rel_l2(ctx.download<float>(loss), {want}), 1e-5});
+  out.push_back({"volume_loss", "", rel_l2(ctx.download<float>(vgrad.buffer()), want_vgrad), 1e-6});
+  out.push_back({"volume_loss value", "", rel_l2(ctx.download<float>(vloss), {vwant}), 1e-5});
+}
+
+void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out) {
+  const std::uint32_t n = 1001;
+  Input param(ctx, {n}, 20), grad(ctx, {n}, 21), x(ctx, {3, 5, 7, 9}, 22), truth(ctx, {3, 5, 7, 9}, 23);
+  Tensor m(ctx, {n}, "m"), v(ctx, {n}, "v"), y(ctx, {3, 5, 7, 9}, "y"), dx(ctx, {3, 5, 7, 9}, "dx"), iou_out(ctx, {3}, "iou");
+  ctx.upload(m.buffer(), std::vector<float>(n, 0.0f));
+  ctx.upload(v.buffer(), std::vector<float>(n, 0.0f));
+  rt::Buffer hyper = ctx.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
+  const AdamConfig config;
+  adam_write_step(ctx, hyper, config, 1);
+  rt::Graph g(ctx);
+  adam(g, param.tensor, grad.tensor, m, v, hyper);
+  activation_forward(g, Activation::Tanh, x.tensor, y);
+  activation_backward(g, Activation::Tanh, y, x.tensor, dx);
+  const rt::BufferView counts = g.scratch(2 * 3 * sizeof(std::uint32_t), "counts");
+  iou(g, y, truth.tensor, iou_out, counts, 0.0f);
+  g.run();
+  std::vector<double> p = wide(param.host), mm(n, 0.0), vv(n, 0.0);
+  adam_reference(config, WeightDecay::L2, 1, wide(grad.host), p, mm, vv);
+  out.push_back({"adam", "", rel_l2(ctx.download<float>(param.tensor.buffer()), p), 1e-6});
+  std::vector<double> ys(x.host.size()), dxs(x.host.size());
+  activation_forward_reference(Activation::Tanh, wide(x.host), ys);
+  activation_backward_reference(Activation::Tanh, ys, wide(x.host), dxs);
+  out.push_back({"activation_forward", "tanh", rel_l2(ctx.download<float>(y.buffer()), ys), 1e-6});
+  out.push_back({"activation_backward", "tanh", rel_l2(ctx.download<float>(dx.buffer()), dxs), 1e-6});
+  std::vector<double> ious(3);
+  std::vector<std::uint32_t> want_counts(6);
+  iou_reference(ctx.download<float>(y.buffer()), truth.host, 3, 0.0f, ious, want_counts);
+  out.push_back({"iou", "", rel_l2(ctx.download<float>(iou_out.buffer()), ious), 1e-6});
+}
+
 }  // namespace
 
 std::vector<KernelCheck> check_kernels(rt::Context& context) {
@@ -136,6 +222,9 @@ std::vector<KernelCheck> check_kernels(rt::Context& context) {
     check_linear(context, v, out);
   }
   check_elementwise(context, out);
+  check_projection(context, out);
+  check_losses(context, out);
+  check_optimizer_and_metrics(context, out);
   return out;
 }
 
