@@ -38,8 +38,15 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout) 
   return spec;
 }
 
-std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n) {
-  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : 8;
+// 8-column tiles per workgroup of the lanes variant: about 2048 k per workgroup, since
+// lavapipe's cost per workgroup swamps short sums (deconv2 forward, k = 256: 1.7x).
+std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
+  return v == GemmVariant::Tiled ? 1 : static_cast<std::uint32_t>(std::clamp<std::uint64_t>(2048 / std::max<std::uint64_t>(k, 1), 1, 64));
+}
+
+std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
+                                         std::uint32_t tiles) {
+  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : 8ull * tiles;
   const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
   if (gm > UINT32_MAX || gn > UINT32_MAX) throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
   return {static_cast<std::uint32_t>(gm), static_cast<std::uint32_t>(gn), 1};
@@ -82,9 +89,11 @@ void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64
   const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : 4;  // k per loop iteration
   const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
   const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
-  const auto groups = gemm_groups(k, v, m, n);
+  const std::uint32_t tiles = n_tiles(v, std::min(K, chunk));
+  const auto groups = gemm_groups(k, v, m, n, tiles);
   for (std::uint64_t i = 0; i < parts; ++i) {
     shader::ConvPush p = push;
+    p.n_tiles = tiles;
     p.k_begin = static_cast<std::uint32_t>(i * chunk);
     p.k_count = static_cast<std::uint32_t>(std::min(chunk, K - i * chunk));
     if (i > 0) {

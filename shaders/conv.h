@@ -23,6 +23,7 @@ struct ConvPush {
   uint flags;       // CONV_FLAG_*
   uint k_begin;     // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
   uint k_count;     // this dispatch adds (lavapipe caps loops at 65535 iterations)
+  uint n_tiles;     // GEMM lanes variant: 8-column tiles per workgroup
 };
 PTN_SHADER_NAMESPACE_END
 

@@ -9,7 +9,6 @@
 
 layout(binding = 0) readonly buffer Weight { float weight[]; };
 layout(binding = 1) readonly buffer Small { float small[]; };
-layout(binding = 2) buffer Out { float col[]; };
 
 #define GEMM_M (pc.p.large_c * conv_taps())
 #define GEMM_N (pc.p.batch * conv_small_size())
@@ -34,10 +33,13 @@ uint gemm_a_index(uint m, uint k) { return k * GEMM_M + m; }
 float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[gemm_a_index(m, k)] : 0.0; }
 float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
 
-void gemm_store(uint m, GemmCol c, float acc) {
-  const uint i = (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
-  col[i] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? col[i] + acc : acc;
+// The column buffer (or, direct, the large tensor), binding 2.
+#define GEMM_C_BINDING 2
+#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
+uint gemm_c_index(uint m, GemmCol c) {
+  return (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
 }
+float gemm_finish(uint m, float acc, float previous) { return previous + acc; }
 
 #include "gemm.glsl"
 

@@ -14,6 +14,7 @@ float conv_activate(float x) { return activation_apply(pc.p.activation, x); }
 
 #define GEMM_K_BEGIN pc.p.k_begin
 #define GEMM_K_END (pc.p.k_begin + pc.p.k_count)
+#define GEMM_N_TILES pc.p.n_tiles
 
 // The value a kernel writes: act(previous + acc + bias), where the caller passes
 // previous = the output's value when accumulating (else 0) and bias = 0 without one.

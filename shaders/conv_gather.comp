@@ -9,7 +9,6 @@
 layout(binding = 0) readonly buffer Weight { float weight[]; };
 layout(binding = 1) readonly buffer Large { float large[]; };
 layout(binding = 2) readonly buffer Bias { float bias[]; };
-layout(binding = 3) buffer Out { float out_small[]; };
 
 #define GEMM_M pc.p.small_c
 #define GEMM_N (pc.p.batch * conv_small_size())
@@ -42,10 +41,12 @@ float gemm_b(GemmK k, GemmCol c) {
   return (c.valid && i >= 0) ? large[c.large_base + k.channel_offset + uint(i)] : 0.0;
 }
 
-void gemm_store(uint m, GemmCol c, float acc) {
-  const uint i = c.out_base + m * conv_small_size();
-  out_small[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? out_small[i] : 0.0,
-                             (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[m] : 0.0);
+// out_small, binding 3.
+#define GEMM_C_BINDING 3
+#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
+uint gemm_c_index(uint m, GemmCol c) { return c.out_base + m * conv_small_size(); }
+float gemm_finish(uint m, float acc, float previous) {
+  return conv_output(acc, previous, (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[m] : 0.0);
 }
 
 #include "gemm.glsl"

@@ -9,7 +9,6 @@
 
 layout(binding = 0) readonly buffer Small { float small[]; };
 layout(binding = 1) readonly buffer Large { float large[]; };
-layout(binding = 2) buffer Grad { float grad[]; };
 
 #define GEMM_M pc.p.small_c
 #define GEMM_N (pc.p.large_c * conv_taps())
@@ -46,10 +45,11 @@ float gemm_b(GemmK k, GemmCol c) {
   return (c.valid && i >= 0) ? large[k.large_base + c.channel_offset + uint(i)] : 0.0;
 }
 
-void gemm_store(uint m, GemmCol c, float acc) {
-  const uint i = m * GEMM_N + c.n;
-  grad[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? grad[i] : 0.0, 0.0);
-}
+// The weight gradient, binding 2.
+#define GEMM_C_BINDING 2
+#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
+uint gemm_c_index(uint m, GemmCol c) { return m * GEMM_N + c.n; }
+float gemm_finish(uint m, float acc, float previous) { return previous + acc; }
 
 #include "gemm.glsl"
 

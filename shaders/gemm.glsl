@@ -6,8 +6,10 @@
 //   uint gemm_a_index(uint m, uint k);      where A(m, k) is in binding 0
 //   float gemm_a(uint m, uint k);           A, zero for m >= GEMM_M
 //   float gemm_b(GemmK k, GemmCol c);       B, zero outside the tensor
-//   void gemm_store(uint m, GemmCol c, float acc);  for m < GEMM_M and valid columns
 //   bool gemm_col_valid(GemmCol c);
+//   uint gemm_c_index(uint m, GemmCol c);   where C(m, n) goes in binding GEMM_C_BINDING
+//   float gemm_finish(uint m, float acc, float previous);  the value stored (bias, activation)
+//   GEMM_ACCUMULATE                         true: previous = the value in C, else 0
 // then calls gemm_main().
 //
 // Two variants, chosen by specialization constant from the device's type:
@@ -25,6 +27,13 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 layout(constant_id = 5) const uint kGemmALayout = 0;
 
 layout(binding = 0) readonly buffer GemmA4 { vec4 gemm_a4[]; };
+layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
+layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
+
+void gemm_store(uint m, GemmCol c, float acc) {
+  const uint i = gemm_c_index(m, c);
+  gemm_c[i] = gemm_finish(m, acc, GEMM_ACCUMULATE ? gemm_c[i] : 0.0);
+}
 
 shared float gemm_as[kGemmShared];  // [16 k][64 m]
 shared float gemm_bs[kGemmShared];  // [16 k][64 n]
@@ -60,9 +69,7 @@ void gemm_a_tile(uint m0, uint k, out vec4 a[8]) {
   b[3] = subgroupBroadcast(v, 3); b[4] = subgroupBroadcast(v, 4); b[5] = subgroupBroadcast(v, 5); \
   b[6] = subgroupBroadcast(v, 6); b[7] = subgroupBroadcast(v, 7);
 
-void gemm_lanes() {
-  const uint m0 = PTN_GROUP_ID.x * (8 * gl_WorkGroupSize.x) + gl_LocalInvocationID.x * 8;
-  const uint n0 = PTN_GROUP_ID.y * 8;
+void gemm_lanes_tile(uint m0, uint n0) {
   const GemmCol my_col = gemm_col(n0 + gl_SubgroupInvocationID % 8);
   float acc[8][8];
   for (uint i = 0; i < 8; ++i)
@@ -79,11 +86,36 @@ void gemm_lanes() {
         for (uint j = 0; j < 8; ++j) acc[i][j] = fma(a[i][kk], b[j], acc[i][j]);
     }
   }
-  for (uint j = 0; j < 8; ++j) {
-    const GemmCol c = gemm_col(n0 + j);
-    if (!gemm_col_valid(c)) continue;
-    for (uint i = 0; i < 8; ++i)
-      if (m0 + i < GEMM_M) gemm_store(m0 + i, c, acc[i][j]);
+  // Where the 8 columns of a row are 8 aligned consecutive floats, store vec4s.
+  GemmCol c[8];
+  for (uint j = 0; j < 8; ++j) c[j] = gemm_col(n0 + j);
+  const uint base = gemm_c_index(0, c[0]);
+  bool packed = base % 4 == 0 && (gemm_c_index(1, c[0]) - base) % 4 == 0;
+  for (uint j = 0; j < 8; ++j) packed = packed && gemm_col_valid(c[j]) && gemm_c_index(0, c[j]) == base + j;
+  for (uint i = 0; i < 8; ++i) {
+    const uint m = m0 + i;
+    if (m >= GEMM_M) break;
+    if (packed) {
+      const uint q = gemm_c_index(m, c[0]) / 4;
+      for (uint h = 0; h < 2; ++h) {
+        const vec4 previous = GEMM_ACCUMULATE ? gemm_c4[q + h] : vec4(0.0);
+        vec4 v;
+        for (uint e = 0; e < 4; ++e) v[e] = gemm_finish(m, acc[i][4 * h + e], previous[e]);
+        gemm_c4[q + h] = v;
+      }
+    } else {
+      for (uint j = 0; j < 8; ++j)
+        if (gemm_col_valid(c[j])) gemm_store(m, c[j], acc[i][j]);
+    }
+  }
+}
+
+void gemm_lanes() {
+  const uint m0 = PTN_GROUP_ID.x * (8 * gl_WorkGroupSize.x) + gl_LocalInvocationID.x * 8;
+  for (uint t = 0; t < GEMM_N_TILES; ++t) {
+    const uint n0 = (PTN_GROUP_ID.y * GEMM_N_TILES + t) * 8;
+    if (n0 >= GEMM_N) break;
+    gemm_lanes_tile(m0, n0);
   }
 }
 
