@@ -64,6 +64,27 @@ TEST(LinearReference, BackwardMatchesFiniteDifferences) {
   for (std::size_t i = 0; i < w.size(); ++i) EXPECT_NEAR(central_difference(loss, w, i), dw[i], 1e-8) << i;
 }
 
+TEST_F(VkTest, LinearRepeatedRunsAreBitIdentical) {
+  const nn::Shape xs{6, 300}, ws{70, 300};
+  nn::Tensor x(ctx(), xs, "x"), w(ctx(), ws, "w"), b(ctx(), {70}, "b"), y(ctx(), {6, 70}, "y");
+  nn::Tensor dx(ctx(), xs, "dx"), dw(ctx(), ws, "dw"), db(ctx(), {70}, "db");
+  ctx().upload(x.buffer(), random_floats(nn::numel(xs), 1));
+  ctx().upload(w.buffer(), random_floats(nn::numel(ws), 2));
+  ctx().upload(b.buffer(), random_floats(70, 3));
+  rt::Graph g(ctx());
+  nn::linear_forward(g, x, w, b, y, {nn::Activation::Relu});
+  nn::linear_backward_data(g, y, w, dx);
+  nn::linear_backward_weight(g, x, y, dw, db);
+  std::vector<std::vector<float>> first;
+  for (int r = 0; r < 3; ++r) {
+    g.run();
+    const std::vector<std::vector<float>> now = {ctx().download<float>(y.buffer()), ctx().download<float>(dx.buffer()),
+                                                 ctx().download<float>(dw.buffer()), ctx().download<float>(db.buffer())};
+    if (r == 0) first = now;
+    EXPECT_EQ(now, first) << "replay " << r;  // float == on identical bits; no NaNs here
+  }
+}
+
 TEST_F(VkTest, LinearRejectsMismatchedShapes) {
   nn::Tensor x(ctx(), {2, 8}, "x"), w(ctx(), {4, 7}, "w"), y(ctx(), {2, 4}, "y");
   rt::Graph g(ctx());
