@@ -4,7 +4,6 @@
 #include <string>
 
 #include "nn/launch.h"
-#include "nn/scale.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 

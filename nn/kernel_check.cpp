@@ -13,7 +13,6 @@
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
 #include "nn/reduce_sum.h"
-#include "nn/scale.h"
 
 namespace ptn::nn {
 namespace {

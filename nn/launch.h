@@ -17,6 +17,13 @@ inline void check_floats(const char* op, const char* arg, const rt::BufferView& 
                     " floats, " + std::to_string(count) + " needed");
 }
 
+// True when the first `bytes` of a and b are the same range or do not overlap: what a
+// kernel allows whose invocation i reads element i of one before writing element i of the other.
+inline bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& b, std::uint64_t bytes) {
+  if (a.buffer != b.buffer || a.offset == b.offset) return true;
+  return a.offset + bytes <= b.offset || b.offset + bytes <= a.offset;
+}
+
 // Throws unless `trips` loop iterations per invocation stay within the device's limit.
 inline void check_loop(const char* op, const rt::Context& context, double trips) {
   if (trips > context.limits().max_loop_iterations)

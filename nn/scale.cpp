@@ -23,9 +23,4 @@ void scale_reference(float alpha, std::span<const float> x, std::span<float> y) 
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = alpha * x[i];
 }
 
-bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& b, std::uint64_t bytes) {
-  if (a.buffer != b.buffer || a.offset == b.offset) return true;
-  return a.offset + bytes <= b.offset || b.offset + bytes <= a.offset;
-}
-
 }  // namespace ptn::nn

@@ -16,8 +16,4 @@ void scale(rt::Graph& graph, const TensorView& x, const TensorView& y, float alp
 // CPU reference; x and y may be the same span.
 void scale_reference(float alpha, std::span<const float> x, std::span<float> y);
 
-// True when the first `bytes` of a and b are the same range or do not overlap: what a
-// kernel allows whose invocation i reads element i of one before writing element i of the other.
-bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& b, std::uint64_t bytes);
-
 }  // namespace ptn::nn

@@ -26,11 +26,6 @@ std::vector<float> inputs(std::size_t n, std::uint32_t seed) {
 
 class ActivationTest : public VkTest {
  protected:
-  nn::Tensor upload(const nn::Shape& shape, const std::vector<float>& data, const char* name) {
-    nn::Tensor t(ctx(), shape, name);
-    ctx().upload(t.buffer(), data);
-    return t;
-  }
 
   std::vector<float> forward(Activation f, const nn::Shape& shape, const std::vector<float>& x) {
     nn::Tensor xt = upload(shape, x, "x"), yt(ctx(), shape, "y");

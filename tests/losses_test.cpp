@@ -32,11 +32,6 @@ const std::vector<nn::Shape> kVolumeShapes = {{1, 1, 1, 1, 1}, {1, 1, 3, 5, 7}, 
 
 class LossesTest : public VkTest {
  protected:
-  nn::Tensor upload(const nn::Shape& shape, const std::vector<float>& data, const char* name) {
-    nn::Tensor t(ctx(), shape, name);
-    ctx().upload(t.buffer(), data);
-    return t;
-  }
   rt::Buffer upload_views(const std::vector<std::uint32_t>& views) {
     rt::Buffer b = ctx().buffer(views.size() * 4, rt::MemoryKind::Device, "views");
     ctx().upload(b, views);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "nn/reduce_sum.h"
+#include "nn/tensor.h"
 #include "runtime/context.h"
 #include "runtime/error.h"
 #include "runtime/graph.h"
@@ -37,6 +38,13 @@ class VkTest : public ::testing::Test {
   }
 
   rt::Context& ctx() { return *ctx_; }
+
+  // A tensor of the fixture's context holding data.
+  nn::Tensor upload(const nn::Shape& shape, const std::vector<float>& data, const char* name) {
+    nn::Tensor t(ctx(), shape, name);
+    ctx().upload(t.buffer(), data);
+    return t;
+  }
 
   std::unique_ptr<rt::Context> ctx_;
 };
