@@ -23,7 +23,10 @@ GemmVariant resolve(const rt::Context& ctx, GemmVariant v) {
 enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
 
 // Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
-rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout) {
+// 16 columns per tile (kGemmWide) unless N is small, as for linear layers (N = batch).
+bool wide(std::uint64_t n) { return n >= 16; }
+
+rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n) {
   rt::KernelSpec spec;
   if (v == GemmVariant::Tiled) {
     spec.workgroup = {16, 16, 1};
@@ -32,7 +35,7 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout) 
   } else {
     spec.workgroup = {std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64), 1, 1};
     spec.workgroup[0] = std::min(spec.workgroup[0], ctx.limits().max_workgroup_invocations);
-    spec.constants = {{3, 0}, {4, 1}, {5, layout}};
+    spec.constants = {{3, 0}, {4, 1}, {5, layout}, {6, wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }
   return spec;
@@ -46,7 +49,7 @@ std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
 
 std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                                          std::uint32_t tiles) {
-  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : 8ull * tiles;
+  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : (wide(n) ? 16ull : 8ull) * tiles;
   const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
   if (gm > UINT32_MAX || gn > UINT32_MAX) throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
   return {static_cast<std::uint32_t>(gm), static_cast<std::uint32_t>(gn), 1};
@@ -118,7 +121,7 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const GemmVariant v = resolve(g.context(), o.variant);
   // A = weight [small_c][large_c * taps], contiguous along k.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongK : kAScalar;
-  const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v, layout));
+  const rt::Kernel& k = g.context().kernel(shaders::conv_gather, gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
@@ -134,8 +137,8 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const GemmVariant v = resolve(ctx, o.variant);
   // A = weight [small_c][large_c * taps] read transposed, contiguous along m.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
-  const rt::Kernel& gemm = ctx.kernel(shaders::conv_col, gemm_spec(ctx, v, layout));
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
+  const rt::Kernel& gemm = ctx.kernel(shaders::conv_col, gemm_spec(ctx, v, layout, n));
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
@@ -169,7 +172,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   // k within a batch when positions are a multiple of 4, along m with one position.
   const std::uint64_t S = geo.small_size();
   const ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
-  const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v, layout));
+  const rt::Kernel& k = g.context().kernel(shaders::conv_weight_grad, gemm_spec(g.context(), v, layout, geo.large_c * geo.taps()));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
                 {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
