@@ -29,15 +29,6 @@ ConvGeometry geometry(const Shape& xs, const Shape& ws, const Conv2dParams& p) {
   return g;
 }
 
-ConvOptions options(const Conv2dParams& p, const char* name, bool accumulate = false) {
-  ConvOptions o;
-  o.activation = p.activation;
-  o.variant = p.variant;
-  o.accumulate = accumulate;
-  o.name = name;
-  return o;
-}
-
 }  // namespace
 
 Shape conv2d_output_shape(const Shape& x, const Shape& w, const Conv2dParams& p) {
@@ -56,7 +47,7 @@ void conv2d_forward(rt::Graph& g, const TensorView& x, const TensorView& w, cons
   check_shape("conv2d_forward", "weight", w, w.shape);
   check_shape("conv2d_forward", "y", y, conv2d_output_shape(x.shape, w.shape, p));
   if (bias.view.buffer) check_shape("conv2d_forward", "bias", bias, {w.shape[0]});
-  conv_gather(g, geo, w.view, x.view, bias.view, y.view, options(p, "conv2d_forward"));
+  conv_gather(g, geo, w.view, x.view, bias.view, y.view, conv_options(p, "conv2d_forward", false, p.activation));
 }
 
 void conv2d_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& w, const TensorView& dx,
@@ -64,9 +55,7 @@ void conv2d_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& 
   const ConvGeometry geo = geometry(dx.shape, w.shape, p);
   check_shape("conv2d_backward_data", "dy", dy, conv2d_output_shape(dx.shape, w.shape, p));
   check_shape("conv2d_backward_data", "dx", dx, dx.shape);
-  ConvOptions o = options(p, "conv2d_backward_data");
-  o.activation = Activation::None;
-  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, o);
+  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "conv2d_backward_data"));
 }
 
 void conv2d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,
@@ -74,9 +63,7 @@ void conv2d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
   const ConvGeometry geo = geometry(x.shape, dw.shape, p);
   check_shape("conv2d_backward_weight", "dy", dy, conv2d_output_shape(x.shape, dw.shape, p));
   check_shape("conv2d_backward_weight", "dweight", dw, dw.shape);
-  ConvOptions o = options(p, "conv2d_backward_weight", accumulate);
-  o.activation = Activation::None;
-  conv_weight_grad(g, geo, dy.view, x.view, dw.view, o);
+  conv_weight_grad(g, geo, dy.view, x.view, dw.view, conv_options(p, "conv2d_backward_weight", accumulate));
   if (db.view.buffer) {
     check_shape("conv2d_backward_weight", "dbias", db, {dw.shape[0]});
     bias_grad(g, geo.batch, geo.small_c, geo.small_size(), dy.view, db.view, accumulate, "conv2d_backward_bias");

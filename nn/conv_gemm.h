@@ -37,6 +37,13 @@ struct ConvOptions {
   std::string name;         // node name in profiles
 };
 
+// Options for a launch of a layer whose params carry a GemmVariant `variant`.
+template <class Params>
+ConvOptions conv_options(const Params& p, const char* name, bool accumulate = false,
+                         Activation activation = Activation::None) {
+  return {activation, accumulate, p.variant, name};
+}
+
 // out_small = act(bias + sum W * large) (bias may be an empty view).
 void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
                  rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o);

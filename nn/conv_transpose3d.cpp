@@ -25,14 +25,6 @@ ConvGeometry geometry(const Shape& xs, const Shape& ws, const ConvTranspose3dPar
   return g;
 }
 
-ConvOptions options(const ConvTranspose3dParams& p, const char* name, bool accumulate = false) {
-  ConvOptions o;
-  o.variant = p.variant;
-  o.accumulate = accumulate;
-  o.name = name;
-  return o;
-}
-
 // Calls f(x index, weight index, y index) for every multiply-add of the transposed convolution.
 template <class F>
 void for_each_tap(const Shape& xs, const Shape& ws, const ConvTranspose3dParams& p, F f) {
@@ -81,9 +73,8 @@ void conv_transpose3d_forward(rt::Graph& g, const TensorView& x, const TensorVie
   check_shape("conv_transpose3d_forward", "weight", w, w.shape);
   check_shape("conv_transpose3d_forward", "y", y, conv_transpose3d_output_shape(x.shape, w.shape, p));
   if (bias.view.buffer) check_shape("conv_transpose3d_forward", "bias", bias, {w.shape[1]});
-  ConvOptions o = options(p, "conv_transpose3d_forward");
-  o.activation = p.activation;
-  conv_scatter(g, geo, w.view, x.view, bias.view, y.view, o);
+  conv_scatter(g, geo, w.view, x.view, bias.view, y.view,
+               conv_options(p, "conv_transpose3d_forward", false, p.activation));
 }
 
 void conv_transpose3d_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& w, const TensorView& dx,
@@ -91,7 +82,7 @@ void conv_transpose3d_backward_data(rt::Graph& g, const TensorView& dy, const Te
   const ConvGeometry geo = geometry(dx.shape, w.shape, p);
   check_shape("conv_transpose3d_backward_data", "dy", dy, conv_transpose3d_output_shape(dx.shape, w.shape, p));
   check_shape("conv_transpose3d_backward_data", "dx", dx, dx.shape);
-  conv_gather(g, geo, w.view, dy.view, {}, dx.view, options(p, "conv_transpose3d_backward_data"));
+  conv_gather(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "conv_transpose3d_backward_data"));
 }
 
 void conv_transpose3d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy,
@@ -100,7 +91,7 @@ void conv_transpose3d_backward_weight(rt::Graph& g, const TensorView& x, const T
   const ConvGeometry geo = geometry(x.shape, dw.shape, p);
   check_shape("conv_transpose3d_backward_weight", "dy", dy, conv_transpose3d_output_shape(x.shape, dw.shape, p));
   check_shape("conv_transpose3d_backward_weight", "dweight", dw, dw.shape);
-  conv_weight_grad(g, geo, x.view, dy.view, dw.view, options(p, "conv_transpose3d_backward_weight", accumulate));
+  conv_weight_grad(g, geo, x.view, dy.view, dw.view, conv_options(p, "conv_transpose3d_backward_weight", accumulate));
   if (db.view.buffer) {
     check_shape("conv_transpose3d_backward_weight", "dbias", db, {dw.shape[1]});
     bias_grad(g, geo.batch, geo.large_c, geo.large_size(), dy.view, db.view, accumulate,

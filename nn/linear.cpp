@@ -20,14 +20,6 @@ ConvGeometry geometry(const char* op, const Shape& xs, const Shape& ws) {
   return g;
 }
 
-ConvOptions options(const LinearParams& p, const char* name, bool accumulate = false) {
-  ConvOptions o;
-  o.variant = p.variant;
-  o.accumulate = accumulate;
-  o.name = name;
-  return o;
-}
-
 }  // namespace
 
 void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias,
@@ -37,9 +29,7 @@ void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, cons
   check_shape("linear_forward", "weight", w, w.shape);
   check_shape("linear_forward", "y", y, {x.shape[0], w.shape[0]});
   if (bias.view.buffer) check_shape("linear_forward", "bias", bias, {w.shape[0]});
-  ConvOptions o = options(p, "linear_forward");
-  o.activation = p.activation;
-  conv_gather(g, geo, w.view, x.view, bias.view, y.view, o);
+  conv_gather(g, geo, w.view, x.view, bias.view, y.view, conv_options(p, "linear_forward", false, p.activation));
 }
 
 void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& w, const TensorView& dx,
@@ -47,7 +37,7 @@ void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& 
   const ConvGeometry geo = geometry("linear_backward_data", dx.shape, w.shape);
   check_shape("linear_backward_data", "dy", dy, {dx.shape[0], w.shape[0]});
   check_shape("linear_backward_data", "dx", dx, dx.shape);
-  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, options(p, "linear_backward_data"));
+  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "linear_backward_data"));
 }
 
 void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,
@@ -55,7 +45,7 @@ void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
   const ConvGeometry geo = geometry("linear_backward_weight", x.shape, dw.shape);
   check_shape("linear_backward_weight", "dy", dy, {x.shape[0], dw.shape[0]});
   check_shape("linear_backward_weight", "dweight", dw, dw.shape);
-  conv_weight_grad(g, geo, dy.view, x.view, dw.view, options(p, "linear_backward_weight", accumulate));
+  conv_weight_grad(g, geo, dy.view, x.view, dw.view, conv_options(p, "linear_backward_weight", accumulate));
   if (db.view.buffer) {
     check_shape("linear_backward_weight", "dbias", db, {dw.shape[0]});
     bias_grad(g, geo.batch, geo.small_c, 1, dy.view, db.view, accumulate, "linear_backward_bias");
