@@ -29,6 +29,7 @@ void iou(rt::Graph& graph, const TensorView& pred, const TensorView& truth, cons
   rt::KernelSpec spec;
   spec.workgroup = {std::min<std::uint32_t>(256, context.limits().max_workgroup_invocations), 1, 1};
   spec.shared_memory = 2 * sizeof(std::uint32_t);
+  check_loop("iou", context, double(size) / spec.workgroup[0]);
   const rt::Kernel& k = context.kernel(shaders::iou, spec);
   graph.dispatch(k, {instances, 1, 1}, {rt::in(pred.view), rt::in(truth.view), rt::out(out.view), rt::out(counts)},
                  shader::IouPush{static_cast<std::uint32_t>(size), threshold},
