@@ -25,15 +25,6 @@ std::vector<float> random_floats(std::size_t n, std::uint32_t seed) {
   return v;
 }
 
-double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    num += (got[i] - want[i]) * (got[i] - want[i]);
-    den += want[i] * want[i];
-  }
-  return std::sqrt(num / std::max(den, 1e-300));
-}
-
 std::vector<double> wide(const std::vector<float>& v) { return {v.begin(), v.end()}; }
 
 // A tensor filled with random values, remembered on the host for the reference.
@@ -64,11 +55,11 @@ void check_conv2d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
   conv2d_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
   out.push_back({"conv2d_forward", variant_name(v),
-                 rel_l2(ctx.download<float>(y.buffer()), conv2d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(y.buffer()), conv2d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)), kTolerance});
   out.push_back({"conv2d_backward_data", variant_name(v),
-                 rel_l2(ctx.download<float>(dx.buffer()), conv2d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dx.buffer()), conv2d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)), kTolerance});
   out.push_back({"conv2d_backward_weight", variant_name(v),
-                 rel_l2(ctx.download<float>(dw.buffer()), conv2d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dw.buffer()), conv2d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)), kTolerance});
 }
 
 void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
@@ -88,13 +79,13 @@ void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelC
   conv_transpose3d_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
   out.push_back({"conv_transpose3d_forward", variant_name(v),
-                 rel_l2(ctx.download<float>(y.buffer()),
+                 relative_l2_error(ctx.download<float>(y.buffer()),
                         conv_transpose3d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)), kTolerance});
   out.push_back({"conv_transpose3d_backward_data", variant_name(v),
-                 rel_l2(ctx.download<float>(dx.buffer()),
+                 relative_l2_error(ctx.download<float>(dx.buffer()),
                         conv_transpose3d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)), kTolerance});
   out.push_back({"conv_transpose3d_backward_weight", variant_name(v),
-                 rel_l2(ctx.download<float>(dw.buffer()),
+                 relative_l2_error(ctx.download<float>(dw.buffer()),
                         conv_transpose3d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)), kTolerance});
 }
 
@@ -109,11 +100,11 @@ void check_linear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
   linear_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
   out.push_back({"linear_forward", variant_name(v),
-                 rel_l2(ctx.download<float>(y.buffer()), linear_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p.activation)), kTolerance});
+                 relative_l2_error(ctx.download<float>(y.buffer()), linear_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p.activation)), kTolerance});
   out.push_back({"linear_backward_data", variant_name(v),
-                 rel_l2(ctx.download<float>(dx.buffer()), linear_backward_data_reference(wide(dy.host), xs, wide(w.host), ws)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dx.buffer()), linear_backward_data_reference(wide(dy.host), xs, wide(w.host), ws)), kTolerance});
   out.push_back({"linear_backward_weight", variant_name(v),
-                 rel_l2(ctx.download<float>(dw.buffer()), linear_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dw.buffer()), linear_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws)), kTolerance});
 }
 
 void check_elementwise(rt::Context& ctx, std::vector<KernelCheck>& out) {
@@ -127,8 +118,8 @@ void check_elementwise(rt::Context& ctx, std::vector<KernelCheck>& out) {
   g.run();
   std::vector<float> want(y.host);
   axpy_reference(0.5f, x.host, want);
-  out.push_back({"axpy", "", rel_l2(ctx.download<float>(y.tensor.buffer()), wide(want)), 1e-7});
-  out.push_back({"reduce_sum", "", rel_l2(ctx.download<float>(sum), {reduce_sum_reference(want)}), kTolerance});
+  out.push_back({"axpy", "", relative_l2_error(ctx.download<float>(y.tensor.buffer()), wide(want)), 1e-7});
+  out.push_back({"reduce_sum", "", relative_l2_error(ctx.download<float>(sum), {reduce_sum_reference(want)}), kTolerance});
 }
 
 // Projection of a smooth positive volume (away from ties) through 5 views.
@@ -152,9 +143,9 @@ void check_projection(rt::Context& ctx, std::vector<KernelCheck>& out) {
   perspective_projection_backward(g, gs.tensor, argmax, tc, grid, scratch, tg);
   g.run();
   const auto ref = perspective_projection_forward_reference(wide(volume), vs, wide(cameras), 5, grid);
-  out.push_back({"perspective_projection_forward", "", rel_l2(ctx.download<float>(ts.buffer()), ref.silhouettes), 1e-5});
+  out.push_back({"perspective_projection_forward", "", relative_l2_error(ctx.download<float>(ts.buffer()), ref.silhouettes), 1e-5});
   out.push_back({"perspective_projection_backward", "",
-                 rel_l2(ctx.download<float>(tg.buffer()),
+                 relative_l2_error(ctx.download<float>(tg.buffer()),
                         perspective_projection_backward_reference(wide(gs.host), ref.argmax, wide(cameras), 5, grid, vs)),
                  1e-5});
 }
@@ -175,10 +166,10 @@ void check_losses(rt::Context& ctx, std::vector<KernelCheck>& out) {
   std::vector<double> want_grad(numel(ps)), want_vgrad(numel({2, 1, 3, 4, 5}));
   const double want = projection_loss_reference(wide(pred.host), ps, masks.host, ms, views, 1.0, want_grad);
   const double vwant = volume_loss_reference(wide(vpred.host), 2, vtarget.host, 1.0, want_vgrad);
-  out.push_back({"projection_loss", "", rel_l2(ctx.download<float>(grad.buffer()), want_grad), 1e-6});
-  out.push_back({"projection_loss value", "", rel_l2(ctx.download<float>(loss), {want}), 1e-5});
-  out.push_back({"volume_loss", "", rel_l2(ctx.download<float>(vgrad.buffer()), want_vgrad), 1e-6});
-  out.push_back({"volume_loss value", "", rel_l2(ctx.download<float>(vloss), {vwant}), 1e-5});
+  out.push_back({"projection_loss", "", relative_l2_error(ctx.download<float>(grad.buffer()), want_grad), 1e-6});
+  out.push_back({"projection_loss value", "", relative_l2_error(ctx.download<float>(loss), {want}), 1e-5});
+  out.push_back({"volume_loss", "", relative_l2_error(ctx.download<float>(vgrad.buffer()), want_vgrad), 1e-6});
+  out.push_back({"volume_loss value", "", relative_l2_error(ctx.download<float>(vloss), {vwant}), 1e-5});
 }
 
 void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out) {
@@ -199,19 +190,28 @@ void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out
   g.run();
   std::vector<double> p = wide(param.host), mm(n, 0.0), vv(n, 0.0);
   adam_reference(config, WeightDecay::L2, 1, wide(grad.host), p, mm, vv);
-  out.push_back({"adam", "", rel_l2(ctx.download<float>(param.tensor.buffer()), p), 1e-6});
+  out.push_back({"adam", "", relative_l2_error(ctx.download<float>(param.tensor.buffer()), p), 1e-6});
   std::vector<double> ys(x.host.size()), dxs(x.host.size());
   activation_forward_reference(Activation::Tanh, wide(x.host), ys);
   activation_backward_reference(Activation::Tanh, ys, wide(x.host), dxs);
-  out.push_back({"activation_forward", "tanh", rel_l2(ctx.download<float>(y.buffer()), ys), 1e-6});
-  out.push_back({"activation_backward", "tanh", rel_l2(ctx.download<float>(dx.buffer()), dxs), 1e-6});
+  out.push_back({"activation_forward", "tanh", relative_l2_error(ctx.download<float>(y.buffer()), ys), 1e-6});
+  out.push_back({"activation_backward", "tanh", relative_l2_error(ctx.download<float>(dx.buffer()), dxs), 1e-6});
   std::vector<double> ious(3);
   std::vector<std::uint32_t> want_counts(6);
   iou_reference(ctx.download<float>(y.buffer()), truth.host, 3, 0.0f, ious, want_counts);
-  out.push_back({"iou", "", rel_l2(ctx.download<float>(iou_out.buffer()), ious), 1e-6});
+  out.push_back({"iou", "", relative_l2_error(ctx.download<float>(iou_out.buffer()), ious), 1e-6});
 }
 
 }  // namespace
+
+double relative_l2_error(const std::vector<float>& got, const std::vector<double>& want) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    num += (got.at(i) - want[i]) * (got.at(i) - want[i]);
+    den += want[i] * want[i];
+  }
+  return den > 0 ? std::sqrt(num / den) : std::sqrt(num);
+}
 
 std::vector<KernelCheck> check_kernels(rt::Context& context) {
   std::vector<KernelCheck> out;

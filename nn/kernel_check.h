@@ -18,6 +18,9 @@ struct KernelCheck {
   bool passed() const { return error <= tolerance; }
 };
 
+// Relative L2 error of a device result against a double-precision reference.
+double relative_l2_error(const std::vector<float>& got, const std::vector<double>& want);
+
 // Runs every check; each uses a graph of its own.
 std::vector<KernelCheck> check_kernels(rt::Context& context);
 

@@ -1,17 +1,10 @@
 #include "runtime/kernel.h"
 
-#include <cstring>
 
 #include "runtime/context.h"
 #include "runtime/error.h"
 
 namespace ptn::rt {
-
-std::uint32_t spec_float(float value) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &value, sizeof bits);
-  return bits;
-}
 
 Kernel::Kernel(Context& context, const ShaderCode& code, KernelSpec spec)
     : device_(context.device()), name_(code.name), spec_(std::move(spec)), interface_(reflect(code.span(), name_)) {

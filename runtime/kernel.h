@@ -27,9 +27,6 @@ struct KernelSpec {
   bool operator==(const KernelSpec&) const = default;
 };
 
-// The 32-bit pattern of a float specialization constant.
-std::uint32_t spec_float(float value);
-
 class Kernel {
  public:
   // Use Context::kernel(), which caches one Kernel per shader and specialization.

@@ -55,11 +55,6 @@ LimitOverrides LimitOverrides::parse(const std::string& text) {
   return o;
 }
 
-bool LimitOverrides::any() const {
-  return max_workgroup_count || max_workgroup_invocations || max_shared_memory || max_storage_buffer_range ||
-         max_loop_iterations;
-}
-
 Limits apply(Limits limits, const LimitOverrides& o) {
   for (auto& c : limits.max_workgroup_count) lower(c, o.max_workgroup_count);
   lower(limits.max_workgroup_invocations, o.max_workgroup_invocations);

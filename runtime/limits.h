@@ -39,7 +39,6 @@ struct LimitOverrides {
   // Parses "workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128"
   // (and loop_iterations=N).
   static LimitOverrides parse(const std::string& text);
-  bool any() const;
 };
 
 // Returns `limits` with `overrides` applied (never raising a limit).

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/kernel_check.h"
 #include "nn/reduce_sum.h"
 #include "nn/tensor.h"
 #include "runtime/context.h"
@@ -60,12 +61,7 @@ inline std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float
 
 // Relative L2 error of a device result against a double-precision reference.
 inline double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {
-  double num = 0, den = 0;
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    num += (got.at(i) - want[i]) * (got.at(i) - want[i]);
-    den += want[i] * want[i];
-  }
-  return den > 0 ? std::sqrt(num / den) : std::sqrt(num);
+  return nn::relative_l2_error(got, want);
 }
 
 inline std::vector<double> to_double(const std::vector<float>& v) { return {v.begin(), v.end()}; }
