@@ -32,6 +32,8 @@ add_test(NAME error_no_device COMMAND ${expect} "no Vulkan device found"
   env VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json $<TARGET_FILE:ptn-selfcheck>)
 add_test(NAME error_device_not_found COMMAND ${expect} "device 'no-such-gpu' not found; available: 0: "
   $<TARGET_FILE:ptn-selfcheck> --device no-such-gpu)
+add_test(NAME error_bad_option COMMAND ${expect} "error: --size: Value 0 not in range"
+  $<TARGET_FILE:ptn-selfcheck> --size 0)
 add_test(NAME error_bad_limits COMMAND ${expect} "limit override 'bogus'"
   $<TARGET_FILE:ptn-selfcheck> --limits bogus=3)
 add_test(NAME error_storage_range COMMAND ${expect} "maxStorageBufferRange"
