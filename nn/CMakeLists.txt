@@ -1,8 +1,15 @@
 # Kernels and their launchers (no raw Vulkan handles here), with CPU references.
 # Every nn/<name>.cpp and shaders/<name>.comp is picked up, so adding a kernel
 # is adding files (see docs/architecture.md).
+
+# The camera is plain CPU math shared with the data pipeline, which needs no Vulkan.
+add_library(ptn_camera STATIC camera.cpp)
+target_include_directories(ptn_camera PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ptn_camera PUBLIC Eigen3::Eigen PRIVATE ptn_warnings)
+
 file(GLOB PTN_NN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM PTN_NN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp)
 file(GLOB PTN_NN_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 add_library(ptn_nn STATIC ${PTN_NN_SOURCES})
 ptn_embed_shaders(ptn_nn NAMESPACE ptn::shaders SOURCES ${PTN_NN_SHADERS})
-target_link_libraries(ptn_nn PUBLIC ptn_runtime Eigen3::Eigen PRIVATE ptn_warnings)
+target_link_libraries(ptn_nn PUBLIC ptn_runtime ptn_camera Eigen3::Eigen PRIVATE ptn_warnings)

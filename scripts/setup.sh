@@ -9,6 +9,7 @@ packages=(
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools spirv-tools
   libeigen3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev
+  libstb-dev nlohmann-json3-dev libtinyobjloader-dev
 )
 
 missing=()

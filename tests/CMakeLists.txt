@@ -11,6 +11,18 @@ gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 300)
 
+# The data pipeline needs no device: one binary per concept (tests/data/<concept>_*_test.cpp).
+foreach(concept mesh render synth dataset)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${concept}_*_test.cpp)
+  if(sources)
+    add_executable(ptn_data_${concept}_tests ${sources})
+    target_link_libraries(ptn_data_${concept}_tests PRIVATE ptn_data GTest::gtest_main ptn_warnings)
+    target_compile_definitions(ptn_data_${concept}_tests PRIVATE
+      PTN_TEST_FILES="${CMAKE_CURRENT_SOURCE_DIR}/data/files")
+    gtest_discover_tests(ptn_data_${concept}_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()
+
 # Programs as a user runs them: from any directory, and with clear one-line errors.
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 add_test(NAME selfcheck_from_root COMMAND $<TARGET_FILE:ptn-selfcheck> --validation --size 100003 WORKING_DIRECTORY /)
