@@ -22,6 +22,9 @@ GemmVariant resolve(const rt::Context& ctx, GemmVariant v) {
 // How the lanes variant may read A (kGemmALayout in gemm.glsl).
 enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
 
+// bias_grad sums at most this many elements per channel in one invocation.
+constexpr double kSerialBiasSum = 256;
+
 // Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
 // 16 columns per tile (kGemmWide) unless N is small, as for linear layers (N = batch).
 bool wide(std::uint64_t n) { return n >= 16; }
@@ -186,19 +189,24 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   geo.small = {1, 1, static_cast<std::uint32_t>(positions)};
   check_floats("bias_grad", "dy", dy, batch * channels * positions);
   check_floats("bias_grad", "db", db, channels);
-  // A power-of-two workgroup for the shared-memory tree.
+  const double n = double(batch) * double(positions);
+  // Short sums: one invocation per channel (kSlots 1); long ones: a power-of-two
+  // workgroup per channel for the shared-memory tree.
+  const bool serial = n <= kSerialBiasSum;
   const std::uint32_t max_wg = std::min<std::uint32_t>(256, g.context().limits().max_workgroup_invocations);
   std::uint32_t wg = 1;
   while (wg * 2 <= max_wg) wg *= 2;
-  check_loop("bias_grad", g.context(), (double(batch) * double(positions) + wg - 1) / wg);
+  check_loop("bias_grad", g.context(), serial ? n : (n + wg - 1) / wg);
   rt::KernelSpec spec;
-  spec.workgroup = {wg, 1, 1};
-  spec.constants = {{3, wg}};
-  spec.shared_memory = wg * sizeof(float);
+  spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : wg, 1, 1};
+  spec.constants = {{3, serial ? 1u : wg}};
+  spec.shared_memory = (serial ? 1 : wg) * sizeof(float);
   const rt::Kernel& k = g.context().kernel(shaders::bias_grad, spec);
+  const std::array<std::uint32_t, 3> groups =
+      serial ? k.groups_for({channels, 1, 1}) : std::array<std::uint32_t, 3>{channels, 1, 1};
   ConvOptions o;
   o.accumulate = accumulate;
-  g.dispatch(k, {channels, 1, 1}, {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
+  g.dispatch(k, groups, {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
              push_of(geo, o, 0), {double(batch) * channels * double(positions), double(dy.size + db.size)},
              name.empty() ? "bias_grad" : std::move(name));
 }
