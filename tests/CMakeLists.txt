@@ -6,13 +6,13 @@ include(GoogleTest)
 # Every tests/*_test.cpp joins the one test binary.
 file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
-target_link_libraries(ptn_tests PRIVATE ptn_nn GTest::gtest ptn_warnings)
+target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data GTest::gtest ptn_warnings)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 300)
 
 # The data pipeline needs no device: one binary per concept (tests/data/<concept>_*_test.cpp).
-foreach(concept mesh render synth dataset)
+foreach(concept mesh render synth dataset pipeline)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${concept}_*_test.cpp)
   if(sources)
     add_executable(ptn_data_${concept}_tests ${sources})

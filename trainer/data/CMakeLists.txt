@@ -29,7 +29,9 @@ ptn_data_library(mesh tinyobjloader::tinyobjloader)
 ptn_data_library(render ptn_stb)
 ptn_data_library(synth)
 ptn_data_library(dataset nlohmann_json::nlohmann_json Threads::Threads)
+# Turns sources into datasets with all of the above.
+ptn_data_library(pipeline ptn_data_mesh ptn_data_render ptn_data_dataset Threads::Threads)
 
 add_library(ptn_data INTERFACE)
-target_link_libraries(ptn_data INTERFACE ptn_data_mesh ptn_data_render ptn_data_synth ptn_data_dataset
-                      Threads::Threads)
+target_link_libraries(ptn_data INTERFACE ptn_data_pipeline ptn_data_mesh ptn_data_render ptn_data_synth
+                      ptn_data_dataset Threads::Threads)
