@@ -50,3 +50,16 @@ add_test(NAME error_bad_limits COMMAND ${expect} "limit override 'bogus'"
   $<TARGET_FILE:ptn-selfcheck> --limits bogus=3)
 add_test(NAME error_storage_range COMMAND ${expect} "maxStorageBufferRange"
   $<TARGET_FILE:ptn-selfcheck> --size 100000 --limits storage_buffer_range=64K)
+
+# ptn-data end to end, and its one-line errors.
+add_test(NAME ptn_data_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_data_cli.sh $<TARGET_FILE:ptn-data>)
+add_test(NAME ptn_data_error_unknown_category COMMAND ${expect} "unknown.*categor.*chair"
+  $<TARGET_FILE:ptn-data> synth --categories chiar --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME ptn_data_error_no_root COMMAND ${expect} "/nonexistent"
+  $<TARGET_FILE:ptn-data> shapenet --root /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+add_test(NAME ptn_data_error_no_dataset COMMAND ${expect} "/nonexistent: no such dataset"
+  $<TARGET_FILE:ptn-data> info /nonexistent)
+add_test(NAME ptn_data_error_not_a_dataset COMMAND ${expect} "not a PTN dataset|magic"
+  $<TARGET_FILE:ptn-data> info ${CMAKE_CURRENT_SOURCE_DIR}/data/files/mesh_cube.obj)
+add_test(NAME ptn_data_error_no_meshes COMMAND ${expect} "no .obj or .off meshes"
+  $<TARGET_FILE:ptn-data> meshes --in ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader --out ${CMAKE_CURRENT_BINARY_DIR}/never)

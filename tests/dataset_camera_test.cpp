@@ -15,6 +15,9 @@ namespace ptn::test {
 namespace {
 
 constexpr std::uint32_t kN = 32, kViews = 24;
+// Depth samples: with 32, samples lie up to 3.5 voxels apart at the far side of the
+// contained camera's range and skip thin parts (mean IoU 0.87 instead of 0.91).
+constexpr std::uint32_t kDepth = 64;
 
 // One object: its voxels as floats and its 24 masks at the projector's resolution.
 struct Object {
@@ -58,7 +61,7 @@ class DatasetCamera : public VkTest {
   double mean_iou(const std::vector<Object>& objects) {
     const auto B = static_cast<std::uint32_t>(objects.size());
     const nn::Camera camera = nn::camera_preset();
-    const nn::SamplingGrid grid = nn::sampling_grid(camera, kN, kN, kN);
+    const nn::SamplingGrid grid = nn::sampling_grid(camera, kDepth, kN, kN);
     std::vector<float> volumes;
     for (const Object& o : objects) volumes.insert(volumes.end(), o.volume.begin(), o.volume.end());
     const auto views = nn::view_set(kViews);

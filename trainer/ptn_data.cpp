@@ -97,6 +97,9 @@ int write_dataset(const CommonOptions& o, const std::map<Split, std::vector<Sour
     skipped += report.skipped.size();
   }
   if (total == 0) throw DataError("no objects to write");
+  // A replaced dataset keeps no split of the old one (say, a validation split no longer asked for).
+  for (Split s : {Split::Train, Split::Val, Split::Test})
+    if (!splits.count(s) || splits.at(s).empty()) fs::remove(o.out / (std::string(split_name(s)) + ".ptnd"));
   std::printf("dataset %s: %zu objects%s\n", o.out.string().c_str(), total,
               skipped ? (", " + std::to_string(skipped) + " skipped").c_str() : "");
   return 0;

@@ -99,6 +99,10 @@ TEST(MeshIo, MissingOrBadMtlGivesNoColours) {
   EXPECT_EQ(bad.triangles.size(), 1u);
   EXPECT_TRUE(bad.colors.empty());
 
+  std::ofstream(dir / "k.obj") << "mtllib k.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl a\nf 1 2 3\n";
+  std::ofstream(dir / "k.mtl") << "newmtl a\nKd 0.5 0.5 0.5\nnewmtl b\nKa 1 1 1\n";  // b has no Kd
+  EXPECT_TRUE(load_mesh(dir / "k.obj").colors.empty());
+
   // A face before any usemtl has no material: no colours for the whole mesh.
   std::ofstream(dir / "n.obj") << "mtllib n.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nusemtl a\nf 1 3 2\n";
   std::ofstream(dir / "n.mtl") << "newmtl a\nKd 0.5 0.5 0.5\n";

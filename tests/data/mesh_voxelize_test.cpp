@@ -134,7 +134,7 @@ TEST(MeshVoxelize, UnitCubeAt32IsTheBlockOfCentresInside) {
   // Centres inside: i = 8 .. 23 (16 per axis). The boundary layer the overlap test adds
   // is the voxels whose cube [i - 1/2, i + 1/2] reaches a face: i = 8 for 7.75 and
   // i = 23 for 23.25, both already inside. So exactly [8, 23]^3, 16^3 = 4096 voxels.
-  const Volume v = voxelize(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 32);
+  const Volume v = voxelize_solid(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 32);
   EXPECT_EQ(v.occupied(), 4096u);
   EXPECT_SAME_VOLUME(v, volume_where(32, [](int d, int h, int w) {
                        return 8 <= std::min({d, h, w}) && std::max({d, h, w}) <= 23;
@@ -145,7 +145,7 @@ TEST(MeshVoxelize, UnitCubeAt30GainsABoundaryLayer) {
   // N = 30: u = (p + 1) * 14.5, faces at u = 7.25 and 21.75. Centres inside: 8 .. 21
   // (14^3 = 2744). Cube 7 = [6.5, 7.5] reaches 7.25 and cube 22 = [21.5, 22.5] reaches
   // 21.75, so the overlap test adds one layer on each side: [7, 22]^3, 16^3 = 4096.
-  const Volume v = voxelize(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 30);
+  const Volume v = voxelize_solid(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 30);
   EXPECT_EQ(v.occupied(), 4096u);
   EXPECT_SAME_VOLUME(v, volume_where(30, [](int d, int h, int w) {
                        return 7 <= std::min({d, h, w}) && std::max({d, h, w}) <= 22;
@@ -164,7 +164,7 @@ TEST(MeshVoxelize, SphereMatchesTheBallVoxelCount) {
   const Mesh sphere = sphere_mesh(0.8f, stacks, slices);
   const double inner = 0.8 * std::cos(kPi / stacks + 2 * kPi / slices);
   for (std::uint32_t n : {32u, 128u}) {
-    const Volume v = voxelize(sphere, n);
+    const Volume v = voxelize_solid(sphere, n);
     const double centre = (n - 1) / 2.0, scale = (n - 1) / 2.0;
     std::size_t inner_count = 0, outer_count = 0, centres_inside = 0, wrong = 0;
     for (std::uint32_t d = 0; d < n; ++d)
@@ -202,24 +202,24 @@ TEST(MeshVoxelize, OpenBoxFillsLikeTheClosedOne) {
   const Vector3f lo(-0.6f, -0.55f, -0.35f), hi(0.45f, 0.7f, 0.3f);
   const Volume expected = expected_box(lo, hi, 32);
   EXPECT_EQ(expected.occupied(), 17u * 20u * 11u);  // x 6..22, y 7..26, z 10..20
-  EXPECT_SAME_VOLUME(voxelize(box_mesh(lo, hi), 32), expected);
-  for (int face = 0; face < 6; ++face) EXPECT_SAME_VOLUME(voxelize(box_mesh(lo, hi, face), 32), expected);
+  EXPECT_SAME_VOLUME(voxelize_solid(box_mesh(lo, hi), 32), expected);
+  for (int face = 0; face < 6; ++face) EXPECT_SAME_VOLUME(voxelize_solid(box_mesh(lo, hi, face), 32), expected);
   // Two open sides are too many: a tube open at both ends stays hollow.
   Mesh tube = box_mesh(lo, hi, 2);
   tube.triangles.erase(tube.triangles.begin() + 4, tube.triangles.begin() + 6);  // drop +y too
-  EXPECT_SAME_VOLUME(voxelize(tube, 32), voxelize_surface(tube, 32));
-  EXPECT_LT(voxelize(tube, 32).occupied(), expected.occupied());
+  EXPECT_SAME_VOLUME(voxelize_solid(tube, 32), voxelize_surface(tube, 32));
+  EXPECT_LT(voxelize_solid(tube, 32).occupied(), expected.occupied());
 }
 
 TEST(MeshVoxelize, FlippedAndDuplicatedFacesChangeNothing) {
   const Mesh sphere = sphere_mesh(0.7f, 24, 48);
-  const Volume reference = voxelize(sphere, 32);
+  const Volume reference = voxelize_solid(sphere, 32);
   Mesh flipped = sphere, mixed = sphere;
   for (auto& t : flipped.triangles) std::swap(t[1], t[2]);
   for (std::size_t i = 0; i < mixed.triangles.size(); i += 2) std::swap(mixed.triangles[i][0], mixed.triangles[i][2]);
   mixed.triangles.insert(mixed.triangles.end(), sphere.triangles.begin(), sphere.triangles.begin() + 500);
-  EXPECT_SAME_VOLUME(voxelize(flipped, 32), reference);
-  EXPECT_SAME_VOLUME(voxelize(mixed, 32), reference);
+  EXPECT_SAME_VOLUME(voxelize_solid(flipped, 32), reference);
+  EXPECT_SAME_VOLUME(voxelize_solid(mixed, 32), reference);
   EXPECT_GT(reference.occupied(), 5000u);
 }
 
@@ -233,8 +233,8 @@ TEST(MeshVoxelize, InterpenetratingBoxesGiveTheirUnion) {
   const Volume a = expected_box(alo, ahi, 32), b = expected_box(blo, bhi, 32);
   Volume expected(32);
   for (std::size_t i = 0; i < expected.voxels.size(); ++i) expected.voxels[i] = a.voxels[i] | b.voxels[i];
-  EXPECT_SAME_VOLUME(voxelize(box_mesh(alo, ahi), 32), a);
-  EXPECT_SAME_VOLUME(voxelize(both, 32), expected);
+  EXPECT_SAME_VOLUME(voxelize_solid(box_mesh(alo, ahi), 32), a);
+  EXPECT_SAME_VOLUME(voxelize_solid(both, 32), expected);
   EXPECT_LT(expected.occupied(), a.occupied() + b.occupied());  // they do overlap
 }
 
@@ -244,7 +244,7 @@ TEST(MeshVoxelize, ThinQuadGivesOneLayer) {
   Mesh quad;
   quad.vertices = {{-0.5f, 0.1f, -0.5f}, {0.5f, 0.1f, -0.5f}, {0.5f, 0.1f, 0.5f}, {-0.5f, 0.1f, 0.5f}};
   quad.triangles = {{0, 1, 2}, {0, 2, 3}};
-  const Volume v = voxelize(quad, 32);
+  const Volume v = voxelize_solid(quad, 32);
   EXPECT_EQ(v.occupied(), 256u);
   EXPECT_SAME_VOLUME(
       v, volume_where(32, [](int d, int h, int w) { return h == 17 && 8 <= d && d <= 23 && 8 <= w && w <= 23; }));
@@ -257,7 +257,7 @@ TEST(MeshVoxelize, TriangleOnTheFaceBetweenTwoLayersMarksBoth) {
   Mesh quad;
   quad.vertices = {{-0.4f, 0.03125f, -0.4f}, {0.4f, 0.03125f, -0.4f}, {0.4f, 0.03125f, 0.4f}, {-0.4f, 0.03125f, 0.4f}};
   quad.triangles = {{0, 1, 2}, {0, 2, 3}};
-  const Volume v = voxelize(quad, 33);
+  const Volume v = voxelize_solid(quad, 33);
   EXPECT_EQ(v.occupied(), 338u);
   EXPECT_SAME_VOLUME(v, volume_where(33, [](int d, int h, int w) {
                        return (h == 16 || h == 17) && 10 <= d && d <= 22 && 10 <= w && w <= 22;
@@ -268,7 +268,7 @@ TEST(MeshVoxelize, TorusKeepsItsHoleEmpty) {
   // Torus of radii 0.55 and 0.25 around p1 at N = 32 (one voxel = 2/31 = 0.0645).
   const float major = 0.55f, minor = 0.25f;
   const std::uint32_t n = 32;
-  const Volume v = voxelize(torus_mesh(major, minor, 96, 48), n);
+  const Volume v = voxelize_solid(torus_mesh(major, minor, 96, 48), n);
   const double voxel = 2.0 / (n - 1);
   std::size_t hole = 0, tube = 0;
   for (std::uint32_t d = 0; d < n; ++d)
@@ -299,29 +299,73 @@ TEST(MeshVoxelize, PartsOutsideTheGridAreClipped) {
   // x from -1.3 (u = -4.65, outside) to 0.2 (u = 18.6): voxels 0 .. 19; the cut-open end
   // is one open side, so the inside still fills.
   const Vector3f lo(-1.3f, -0.2f, -0.2f), hi(0.2f, 0.2f, 0.2f);
-  EXPECT_SAME_VOLUME(voxelize(box_mesh(lo, hi), 32), expected_box(lo, hi, 32));
+  EXPECT_SAME_VOLUME(voxelize_solid(box_mesh(lo, hi), 32), expected_box(lo, hi, 32));
   EXPECT_EQ(expected_box(lo, hi, 32).occupied(), 20u * 8u * 8u);
   const Mesh far_away = box_mesh(Vector3f::Constant(3), Vector3f::Constant(4));
-  EXPECT_EQ(voxelize(far_away, 32).occupied(), 0u);
+  EXPECT_EQ(voxelize_solid(far_away, 32).occupied(), 0u);
 }
 
 TEST(MeshVoxelize, SmallestGridAndBadInput) {
   // N = 2: voxel centres at -1 and 1, cubes of side 2; the unit cube meets all 8.
-  EXPECT_EQ(voxelize(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 2).occupied(), 8u);
+  EXPECT_EQ(voxelize_solid(box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f)), 2).occupied(), 8u);
   const Mesh cube = box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f));
-  EXPECT_THROW(voxelize(cube, 1), DataError);
-  EXPECT_THROW(voxelize(cube, 0), DataError);
-  EXPECT_THROW(voxelize(cube, 1025), DataError);
+  EXPECT_THROW(voxelize_solid(cube, 1), DataError);
+  EXPECT_THROW(voxelize_solid(cube, 0), DataError);
+  EXPECT_THROW(voxelize_solid(cube, 1025), DataError);
   Mesh bad = cube;
   bad.triangles.push_back({0, 1, 8});
-  EXPECT_THROW(voxelize(bad, 32), DataError);
+  EXPECT_THROW(voxelize_solid(bad, 32), DataError);
   bad = cube;
   bad.vertices[3].y() = INFINITY;
-  EXPECT_THROW(voxelize(bad, 32), DataError);
-  EXPECT_EQ(voxelize(Mesh{}, 16).occupied(), 0u);
+  EXPECT_THROW(voxelize_solid(bad, 32), DataError);
+  EXPECT_EQ(voxelize_solid(Mesh{}, 16).occupied(), 0u);
 }
 
 // Timing, not a check: run with --gtest_also_run_disabled_tests --gtest_filter='*Timing*'.
+// voxelize: the rule above at 4x the resolution, then a voxel is occupied when at least
+// a quarter of its 64 fine voxels are.
+TEST(MeshVoxelize, SupersampledUnitCubeIsTheBlockOfCentresInside) {
+  // Faces at u = 7.75 and 23.25 cover 3/4 of voxels 8 and 23 and none of 7 and 24.
+  const Mesh cube = box_mesh(Vector3f::Constant(-0.5f), Vector3f::Constant(0.5f));
+  EXPECT_SAME_VOLUME(voxelize(cube, 32), volume_where(32, [](int d, int h, int w) {
+                       return 8 <= std::min({d, h, w}) && std::max({d, h, w}) <= 23;
+                     }));
+  EXPECT_SAME_VOLUME(voxelize(cube, 32, {1, 0.5f}), voxelize_solid(cube, 32));
+  EXPECT_THROW(voxelize(cube, 32, {9, 0.5f}), DataError);
+}
+
+TEST(MeshVoxelize, SupersampledSphereIsCloseToTheCentresInside) {
+  // The conservative surface shrinks to a quarter voxel: the volume is within 12% of the
+  // count of centres inside the ball at N = 32 (a quarter-voxel threshold and an eighth-
+  // voxel surface layer add about 3 * 0.375 / 12.4 = 9%); the native rule is 15-20% over.
+  const Mesh sphere = sphere_mesh(0.8f, 64, 128);
+  const std::uint32_t n = 32;
+  const double c = (n - 1) / 2.0, r = 0.8 * (n - 1) / 2.0;
+  const Volume inside = volume_where(n, [&](int d, int h, int w) {
+    return (d - c) * (d - c) + (h - c) * (h - c) + (w - c) * (w - c) < r * r;
+  });
+  const double excess = double(voxelize(sphere, n).occupied()) / double(inside.occupied()) - 1;
+  EXPECT_LT(std::abs(excess), 0.12) << excess;
+  EXPECT_GT(voxelize_solid(sphere, n).occupied(), voxelize(sphere, n).occupied());
+}
+
+TEST(MeshVoxelize, SupersampledThinPartsSurvive) {
+  // A quad at u = 15.3 still gives one full layer, and a rod one voxel thick centred on
+  // the corner of four voxels (a quarter of each) gives a line of them. Thinner parts may
+  // vanish, as they do from the masks, where they cover under a quarter pixel.
+  Mesh quad;
+  const float p = static_cast<float>(15.3 / 15.5 - 1);
+  quad.vertices = {{-0.5f, p, -0.5f}, {0.5f, p, -0.5f}, {0.5f, p, 0.5f}, {-0.5f, p, 0.5f}};
+  quad.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  const Volume v = voxelize(quad, 32);
+  EXPECT_EQ(v.occupied(), 16u * 16u);
+  for (std::uint32_t d = 8; d <= 23; ++d) EXPECT_TRUE(v.at(d, 15, 16));
+  const float t = 0.5f / 15.5f;
+  const Volume rod = voxelize(box_mesh({-t, -0.5f, -t}, {t, 0.5f, t}), 32);
+  EXPECT_GE(rod.occupied(), 16u);
+  EXPECT_LE(rod.occupied(), 4u * 16u);
+}
+
 TEST(MeshVoxelize, DISABLED_TimingOf100kTriangles) {
   const Mesh sphere = sphere_mesh(0.8f, 224, 224);  // 99,904 triangles
   std::cout << sphere.triangles.size() << " triangles\n";
@@ -330,7 +374,7 @@ TEST(MeshVoxelize, DISABLED_TimingOf100kTriangles) {
     double best = 1e9;
     for (int run = 0; run < 5; ++run) {
       const auto start = std::chrono::steady_clock::now();
-      v = voxelize(sphere, n);
+      v = voxelize_solid(sphere, n);
       best =
           std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }

@@ -132,13 +132,22 @@ Filtered filter_obj(std::string_view input, const std::string& name, bool keep_m
   return out;
 }
 
-// True if every Kd line of an .mtl text has three finite numbers.
+// True if every material of an .mtl text has one Kd line of three finite numbers
+// (tinyobjloader would make a material without Kd black).
 bool valid_mtl(std::string_view mtl) {
   text::Lines lines(mtl);
   std::string_view line, key, token;
+  bool open = false, has_kd = false;  // inside a newmtl block, and whether it gave Kd
   while (lines.next(line)) {
     text::Tokens tokens(text::strip_comment(line));
-    if (!tokens.next(key) || key != "Kd") continue;
+    if (!tokens.next(key)) continue;
+    if (key == "newmtl") {
+      if (open && !has_kd) return false;
+      open = true;
+      has_kd = false;
+      continue;
+    }
+    if (key != "Kd") continue;
     int count = 0;
     float value = 0;
     while (tokens.next(token)) {
@@ -146,8 +155,9 @@ bool valid_mtl(std::string_view mtl) {
       ++count;
     }
     if (count != 3) return false;
+    has_kd = true;
   }
-  return true;
+  return !open || has_kd;
 }
 
 // Reads the .mtl files an OBJ names from one folder; remembers any failure.

@@ -90,9 +90,41 @@ void fill_interior(Volume& surface) {
   }
 }
 
-Volume voxelize(const Mesh& mesh, std::uint32_t resolution) {
+Volume voxelize_solid(const Mesh& mesh, std::uint32_t resolution) {
   Volume volume = voxelize_surface(mesh, resolution);
   fill_interior(volume);
+  return volume;
+}
+
+Volume voxelize(const Mesh& mesh, std::uint32_t resolution, const VoxelizeOptions& options) {
+  const std::uint32_t n = resolution, s = options.supersample;
+  if (s < 1 || s > 8) throw DataError("voxelize: supersample " + std::to_string(s) + " outside [1, 8]");
+  if (s == 1) return voxelize_solid(mesh, n);
+  if (resolution < 2 || resolution > 1024)
+    throw DataError("voxelize: resolution " + std::to_string(resolution) + " outside [2, 1024]");
+  // The fine grid of m = s n voxels tiles the same cubes: coarse voxel coordinate u
+  // (cube i = [i - 1/2, i + 1/2]) is fine coordinate (u + 1/2) s - 1/2. Map the mesh so
+  // that the fine grid is an align-corners grid of its own.
+  const std::uint32_t m = s * n;
+  const double coarse = 0.5 * (n - 1), fine = 0.5 * (m - 1);
+  Mesh scaled = mesh;
+  for (auto& v : scaled.vertices) {
+    const Eigen::Array3d u = (v.cast<double>().array() + 1.0) * coarse;
+    v = (((u + 0.5) * s - 0.5) / fine - 1.0).cast<float>();
+  }
+  const Volume solid = voxelize_solid(scaled, m);
+  // Coarse voxel = its s^3 fine voxels; occupied when at least min_fraction of them are.
+  Volume volume(n);
+  const auto need = static_cast<std::uint32_t>(std::ceil(options.min_fraction * s * s * s - 1e-9));
+  for (std::uint32_t d = 0; d < n; ++d)
+    for (std::uint32_t h = 0; h < n; ++h)
+      for (std::uint32_t w = 0; w < n; ++w) {
+        std::uint32_t count = 0;
+        for (std::uint32_t a = 0; a < s; ++a)
+          for (std::uint32_t b = 0; b < s; ++b)
+            for (std::uint32_t c = 0; c < s; ++c) count += solid.at(d * s + a, h * s + b, w * s + c);
+        volume.at(d, h, w) = count >= std::max(1u, need);
+      }
   return volume;
 }
 

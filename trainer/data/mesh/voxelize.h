@@ -20,6 +20,13 @@
 // so flipped normals change nothing, and overlapping parts give their union. Open
 // containers (a cup, a drawer) fill up, as a closed box would. Cost: O(N^3) with six
 // prefix scans, after O(voxels in each triangle's bounding box) for the surface.
+//
+// Resolution: voxelize() applies surface and interior at 4x the resolution, then takes
+// a voxel as occupied when at least a quarter of its 64 fine voxels are. The half-voxel
+// growth of the conservative surface shrinks to an eighth, so the voxels' silhouettes match
+// rendered masks (mean IoU 0.91 over the procedural families, against 0.87 at 1x,
+// tests/dataset_camera_test.cpp). Parts thinner than about half a voxel may vanish;
+// in a mask at the projector's resolution they would cover under a quarter pixel.
 #pragma once
 
 #include <cstdint>
@@ -29,9 +36,19 @@
 
 namespace ptn::data {
 
-// The voxelisation above: surface plus interior. DataError for a resolution outside
-// [2, 1024], an index out of range or a non-finite vertex. Parts outside the grid are clipped.
-Volume voxelize(const Mesh& mesh, std::uint32_t resolution);
+struct VoxelizeOptions {
+  std::uint32_t supersample = 4;  // fine voxels per voxel and axis (1: the rule above at N)
+  float min_fraction = 0.25f;      // share of its fine voxels a voxel needs to be occupied
+};
+
+// The voxelisation above: surface plus interior, at supersample x the resolution, then
+// each voxel occupied when at least min_fraction of its fine voxels are. DataError for a
+// resolution outside [2, 1024], an index out of range or a non-finite vertex. Parts
+// outside the grid are clipped.
+Volume voxelize(const Mesh& mesh, std::uint32_t resolution, const VoxelizeOptions& options = {});
+
+// Surface plus interior at `resolution` itself (voxelize with supersample 1).
+Volume voxelize_solid(const Mesh& mesh, std::uint32_t resolution);
 
 // Only the surface voxels (the first half of voxelize).
 Volume voxelize_surface(const Mesh& mesh, std::uint32_t resolution);
