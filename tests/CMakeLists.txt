@@ -52,7 +52,8 @@ add_test(NAME error_storage_range COMMAND ${expect} "maxStorageBufferRange"
   $<TARGET_FILE:ptn-selfcheck> --size 100000 --limits storage_buffer_range=64K)
 
 # ptn-data end to end, and its one-line errors.
-add_test(NAME ptn_data_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_data_cli.sh $<TARGET_FILE:ptn-data>)
+add_test(NAME ptn_data_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_data_cli.sh $<TARGET_FILE:ptn-data>
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/files)
 add_test(NAME ptn_data_error_unknown_category COMMAND ${expect} "unknown.*categor.*chair"
   $<TARGET_FILE:ptn-data> synth --categories chiar --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 add_test(NAME ptn_data_error_no_root COMMAND ${expect} "/nonexistent"
