@@ -15,6 +15,7 @@
 #include "trainer/data/dataset/crc32c.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/writer.h"
+#include "temp_dir.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
 
@@ -22,19 +23,6 @@ namespace ptn::data {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ptn_dataset_XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 std::vector<std::uint8_t> read_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -140,7 +128,7 @@ TEST(DatasetCrc32c, MatchesTheStandardCheckValues) {
 }
 
 TEST(DatasetFormat, RoundTripGivesBackEveryByte) {
-  TempDir dir;
+  TempDir dir{"ptn_dataset"};
   DatasetInfo info;  // the defaults: 24 views, 64x64 RGB, 32x32 masks, 32^3
   info.categories = {"airplane", "chair", "table"};
   const fs::path path = dir.path / "train.ptnd";
@@ -161,7 +149,7 @@ TEST(DatasetFormat, RoundTripGivesBackEveryByte) {
 }
 
 TEST(DatasetFormat, RoundTripOfOddSizesAndGreyImages) {
-  TempDir dir;
+  TempDir dir{"ptn_dataset"};
   DatasetInfo info = small_info();
   info.image_channels = 1;
   const fs::path path = dir.path / "odd.ptnd";
@@ -179,7 +167,7 @@ TEST(DatasetFormat, RoundTripOfOddSizesAndGreyImages) {
 }
 
 TEST(DatasetFormat, UnpacksToFloats) {
-  TempDir dir;
+  TempDir dir{"ptn_dataset"};
   const DatasetInfo info = small_info();
   const fs::path path = dir.path / "f.ptnd";
   const auto records = write_dataset(path, info, 1, 13);
@@ -207,7 +195,7 @@ TEST(DatasetFormat, UnpacksToFloats) {
 // A dataset that fixes the v1 layout: any change to it must bump kFormatVersion.
 // PTN_UPDATE_GOLDEN=1 rewrites the fixture (after a deliberate version bump).
 TEST(DatasetFormat, MatchesTheGoldenFileOfVersion1) {
-  TempDir dir;
+  TempDir dir{"ptn_dataset"};
   const fs::path fresh = dir.path / "golden.ptnd";
   DatasetInfo info = small_info();
   info.views = nn::view_set(2, 30.0, 15.0);
@@ -250,7 +238,7 @@ class DatasetOpen : public ::testing::Test {
     return error_of([&] { (void)Dataset::open(p); });
   }
 
-  TempDir dir_;
+  TempDir dir_{"ptn_dataset"};
   fs::path path_;
   std::vector<DatasetRecord> records_;
   std::vector<std::uint8_t> bytes_;
@@ -394,7 +382,7 @@ TEST_F(DatasetOpen, CheckCompatibleNamesTheFirstMismatch) {
             std::string::npos)
       << error_of([&] { ds.check_compatible(x); });
 
-  TempDir dir;
+  TempDir dir{"ptn_dataset"};
   DatasetInfo info;  // defaults
   info.categories = {"chair"};
   write_dataset(dir.path / "d.ptnd", info, 1, 3);

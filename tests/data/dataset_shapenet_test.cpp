@@ -9,6 +9,7 @@
 #include <string>
 
 #include "trainer/data/dataset/shapenet.h"
+#include "temp_dir.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
 
@@ -16,19 +17,6 @@ namespace ptn::data {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ptn_shapenet_XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 void touch(const fs::path& p, const std::string& text = "v 0 0 0\n") {
   fs::create_directories(p.parent_path());
@@ -48,7 +36,7 @@ std::string error_of(F&& f) {
 // <root>/03001627: a1 (v2), b2 (v1), c3 (no mesh); 02691156: p1 (v2); 04379243: t1 (v1);
 // 02808440 (not one of the paper's 13): u1 (v2); plus files and folders that are not synsets.
 struct FakeShapeNet {
-  TempDir dir;
+  TempDir dir{"ptn_shapenet"};
   fs::path root;
   FakeShapeNet() : root(dir.path / "ShapeNetCore") {
     touch(root / "03001627" / "a1" / "models" / "model_normalized.obj");
@@ -208,7 +196,7 @@ TEST(DatasetSplit, HashSplitIsNear80To20AndDeterministic) {
 }
 
 TEST(DatasetMeshInputs, ScansAFolderRecursivelyWithUniqueIds) {
-  TempDir dir;
+  TempDir dir{"ptn_shapenet"};
   touch(dir.path / "b" / "chair.OBJ");
   touch(dir.path / "a" / "chair.obj");
   touch(dir.path / "b" / "x.off");
@@ -229,12 +217,12 @@ TEST(DatasetMeshInputs, ScansAFolderRecursivelyWithUniqueIds) {
     EXPECT_EQ(m.layout, "mesh");
     EXPECT_EQ(m.split, hash_split(m.model_id, 0.2, 0.0));
   }
-  TempDir empty;
+  TempDir empty{"ptn_shapenet"};
   EXPECT_NE(error_of([&] { scan_mesh_inputs(empty.path); }).find("no .obj or .off meshes"), std::string::npos);
 }
 
 TEST(DatasetMeshInputs, ReadsAListFileRelativeToItsFolder) {
-  TempDir dir;
+  TempDir dir{"ptn_shapenet"};
   touch(dir.path / "m" / "cube.obj");
   touch(dir.path / "m" / "ball.off");
   touch(dir.path / "inputs.txt", "# my meshes\nm/cube.obj\n\n  m/ball.off  \n" + (dir.path / "m" / "cube.obj").string() + "\n");

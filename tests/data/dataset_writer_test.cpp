@@ -10,25 +10,13 @@
 
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/writer.h"
+#include "temp_dir.h"
 #include "trainer/data/error.h"
 
 namespace ptn::data {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ptn_writer_XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -73,7 +61,7 @@ std::string error_of(F&& f) {
 }
 
 TEST(DatasetWriter, UnfinishedWriterRemovesItsTempFileAndKeepsTheOldFile) {
-  TempDir dir;
+  TempDir dir{"ptn_writer"};
   const fs::path path = dir.path / "train.ptnd";
   { std::ofstream(path) << "the previous dataset"; }
   {
@@ -88,7 +76,7 @@ TEST(DatasetWriter, UnfinishedWriterRemovesItsTempFileAndKeepsTheOldFile) {
 }
 
 TEST(DatasetWriter, FinishReplacesTheFileAndLeavesNoTempFile) {
-  TempDir dir;
+  TempDir dir{"ptn_writer"};
   const fs::path path = dir.path / "train.ptnd";
   { std::ofstream(path) << "old"; }
   { std::ofstream(path.string() + ".tmp") << "stale temp of a crashed run"; }
@@ -113,7 +101,7 @@ TEST(DatasetWriter, FinishReplacesTheFileAndLeavesNoTempFile) {
 }
 
 TEST(DatasetWriter, AnEmptySplitIsAValidFile) {
-  TempDir dir;
+  TempDir dir{"ptn_writer"};
   DatasetWriter w;
   w.open(dir.path / "val.ptnd", info());
   w.finish();
@@ -123,7 +111,7 @@ TEST(DatasetWriter, AnEmptySplitIsAValidFile) {
 }
 
 TEST(DatasetWriter, RejectsRecordsThatDoNotFitTheInfo) {
-  TempDir dir;
+  TempDir dir{"ptn_writer"};
   const fs::path path = dir.path / "train.ptnd";
   DatasetWriter w;
   EXPECT_NE(error_of([&] { w.add(record("a", 1)); }).find("writer is not open"), std::string::npos);
@@ -162,7 +150,7 @@ TEST(DatasetWriter, RejectsRecordsThatDoNotFitTheInfo) {
 }
 
 TEST(DatasetWriter, RejectsBadInfos) {
-  TempDir dir;
+  TempDir dir{"ptn_writer"};
   DatasetWriter w;
   DatasetInfo i = info();
   i.views.clear();

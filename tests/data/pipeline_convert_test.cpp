@@ -8,6 +8,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "temp_dir.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/error.h"
 #include "trainer/data/pipeline/convert.h"
@@ -106,8 +107,8 @@ TEST(ConvertObject, GivesOneImageAndMaskPerViewAndAFilledVolume) {
 }
 
 TEST(WriteSplit, SkipsBadObjectsAndIsIndependentOfThreads) {
-  const fs::path dir = fs::temp_directory_path() / ("ptn_pipeline_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const TempDir tmp("ptn_pipeline");
+  const fs::path& dir = tmp.path;
   const auto objects = synth_sources(7, true);
   const SplitReport one = write_split(dir / "a.ptnd", objects, small_settings(1));
   const SplitReport four = write_split(dir / "b.ptnd", objects, small_settings(4));
@@ -126,7 +127,6 @@ TEST(WriteSplit, SkipsBadObjectsAndIsIndependentOfThreads) {
   for (auto& o : all_bad) o.mesh = [] { return Mesh{}; };
   EXPECT_THROW(write_split(dir / "c.ptnd", all_bad, small_settings(2)), DataError);
   EXPECT_FALSE(fs::exists(dir / "c.ptnd"));
-  fs::remove_all(dir);
 }
 
 }  // namespace
