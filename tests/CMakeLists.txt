@@ -64,3 +64,10 @@ add_test(NAME ptn_data_error_not_a_dataset COMMAND ${expect} "not a PTN dataset|
   $<TARGET_FILE:ptn-data> info ${CMAKE_CURRENT_SOURCE_DIR}/data/files/mesh_cube.obj)
 add_test(NAME ptn_data_error_no_meshes COMMAND ${expect} "no .obj or .off meshes"
   $<TARGET_FILE:ptn-data> meshes --in ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+
+# Tests of the trainer's building blocks, one binary each.
+foreach(part checkpoint export)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

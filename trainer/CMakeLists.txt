@@ -13,3 +13,10 @@ target_link_libraries(ptn_app PRIVATE ptn_warnings)
 # ptn-data: datasets from ShapeNetCore, mesh folders or procedural shapes.
 add_executable(ptn-data ptn_data.cpp)
 target_link_libraries(ptn-data PRIVATE ptn_data ptn_app CLI11::CLI11 ptn_warnings)
+
+# Trainer building blocks (CPU only): checkpoints, exports and plots.
+foreach(part checkpoint export)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
