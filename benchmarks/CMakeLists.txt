@@ -1,10 +1,12 @@
 # Google Benchmark microbenchmarks of the runtime: dispatch and submit overhead,
-# copy bandwidth, host transfers.
+# copy bandwidth, host transfers, and what a load and an FMA cost inside a kernel.
 find_package(benchmark REQUIRED)
 
 add_executable(ptn-bench-runtime runtime_bench.cpp)
 ptn_embed_shaders(ptn-bench-runtime NAMESPACE ptn::bench_shaders SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/empty.comp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/empty.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ssbo.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ubo.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fma_tile.comp)
 target_link_libraries(ptn-bench-runtime PRIVATE ptn_nn benchmark::benchmark ptn_warnings)
 
 if(PTN_BUILD_TESTS)

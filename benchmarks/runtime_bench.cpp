@@ -139,6 +139,58 @@ void BM_Download(benchmark::State& state) { BM_Transfer<false>(state); }
 BENCHMARK(BM_Upload)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
 BENCHMARK(BM_Download)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
 
+// What one non-uniform load and one FMA cost inside a kernel: 1024 workgroups of 8 lanes,
+// each lane reading 1024 vec4s at scattered indices of a 64 KiB buffer, from a storage
+// buffer (0) or a uniform buffer (1). GB_per_s counts the 16 bytes of every lane's load.
+void BM_Load(benchmark::State& state) {
+  rt::Context& ctx = context();
+  rt::KernelSpec spec;
+  spec.workgroup = {8, 1, 1};
+  const rt::Kernel& k = ctx.kernel(state.range(0) ? ptn::bench_shaders::load_ubo : ptn::bench_shaders::load_ssbo, spec);
+  rt::Buffer a = ctx.buffer(65536, rt::MemoryKind::Device, "a");
+  rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
+  ctx.upload(a, std::vector<float>(16384, 1.0f));
+  rt::Graph graph(ctx);
+  graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
+  graph.run();
+  double total = 0;
+  for (auto _ : state) {
+    const double s = device_seconds(graph, state);
+    if (s < 0) break;
+    total += s;
+    state.SetIterationTime(s);
+  }
+  state.SetLabel(state.range(0) ? "uniform buffer" : "storage buffer");
+  if (total > 0) state.counters["GB_per_s"] = 1024.0 * 8 * 1024 * 16 * state.iterations() / total * 1e-9;
+}
+BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Apply(repeated);
+
+// FMAs from registers only: every lane updates an 8 x N tile of accumulators 1024 times,
+// the register-blocking shape of the GEMM kernels (N = 4, 8, 16). The ceiling for them.
+void BM_FmaTile(benchmark::State& state) {
+  rt::Context& ctx = context();
+  rt::KernelSpec spec;
+  spec.workgroup = {8, 1, 1};
+  spec.constants = {{3, static_cast<std::uint32_t>(state.range(0))}};
+  const rt::Kernel& k = ctx.kernel(ptn::bench_shaders::fma_tile, spec);
+  rt::Buffer a = ctx.buffer(16 * sizeof(float) * 4, rt::MemoryKind::Device, "a");
+  rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
+  ctx.upload(a, std::vector<float>(64, 1.0f));
+  rt::Graph graph(ctx);
+  graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
+  graph.run();
+  double total = 0;
+  for (auto _ : state) {
+    const double s = device_seconds(graph, state);
+    if (s < 0) break;
+    total += s;
+    state.SetIterationTime(s);
+  }
+  const double flops = 2.0 * 1024 * 8 * 1024 * 8 * static_cast<double>(state.range(0));
+  if (total > 0) state.counters["GFLOP_per_s"] = flops * state.iterations() / total * 1e-9;
+}
+BENCHMARK(BM_FmaTile)->Arg(4)->Arg(8)->Arg(16)->Apply(repeated);
+
 }  // namespace
 
 BENCHMARK_MAIN();

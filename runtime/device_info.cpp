@@ -86,6 +86,8 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   lim.max_storage_buffer_range = l.maxStorageBufferRange;
   lim.max_push_constants = l.maxPushConstantsSize;
   lim.min_storage_buffer_offset_alignment = l.minStorageBufferOffsetAlignment;
+  lim.max_uniform_buffer_range = l.maxUniformBufferRange;
+  lim.min_uniform_buffer_offset_alignment = l.minUniformBufferOffsetAlignment;
   lim.max_memory_allocation_count = l.maxMemoryAllocationCount;
   lim.max_memory_allocation_size = maint3.maxMemoryAllocationSize;
   lim.max_loop_iterations = llvmpipe ? 65535 : UINT32_MAX;

@@ -76,12 +76,18 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
     if (!ok)
       throw Error(where + ": passed as " + access_name(a.access) + " but the shader declares it " +
                   (declared == Access::Read ? "readonly" : declared == Access::Write ? "writeonly" : "read-write"));
-    if (a.view.size > limits.max_storage_buffer_range)
-      throw Error(where + ": a view of " + std::to_string(a.view.size) + " bytes exceeds the device's storage buffer range of " +
-                  std::to_string(limits.max_storage_buffer_range) + " bytes (maxStorageBufferRange); split the tensor");
-    if (a.view.offset % limits.min_storage_buffer_offset_alignment)
+    // Uniform and storage buffers have limits of their own (64 KiB is common for uniform ones).
+    const char* kind = b.uniform ? "uniform" : "storage";
+    const std::uint64_t range = b.uniform ? limits.max_uniform_buffer_range : limits.max_storage_buffer_range;
+    const std::uint64_t align =
+        b.uniform ? limits.min_uniform_buffer_offset_alignment : limits.min_storage_buffer_offset_alignment;
+    if (a.view.size > range)
+      throw Error(where + ": a view of " + std::to_string(a.view.size) + " bytes exceeds the device's " + kind +
+                  " buffer range of " + std::to_string(range) + " bytes (max" + (b.uniform ? "Uniform" : "Storage") +
+                  "BufferRange); split the tensor");
+    if (a.view.offset % align)
       throw Error(where + ": offset " + std::to_string(a.view.offset) + " is not a multiple of " +
-                  std::to_string(limits.min_storage_buffer_offset_alignment) + " (minStorageBufferOffsetAlignment)");
+                  std::to_string(align) + " (min" + (b.uniform ? "Uniform" : "Storage") + "BufferOffsetAlignment)");
   }
   Node n{Kind::Dispatch, name.empty() ? kernel.name() : std::move(name)};
   n.kernel = &kernel;

@@ -17,6 +17,8 @@ struct Limits {
   std::uint64_t max_storage_buffer_range = 0;   // bytes one descriptor may cover
   std::uint32_t max_push_constants = 0;         // bytes
   std::uint64_t min_storage_buffer_offset_alignment = 1;
+  std::uint64_t max_uniform_buffer_range = 0;   // bytes one uniform-buffer descriptor may cover
+  std::uint64_t min_uniform_buffer_offset_alignment = 1;
   std::uint32_t max_memory_allocation_count = 0;
   std::uint64_t max_memory_allocation_size = 0;
   // Loop iterations one invocation may run in total: llvmpipe (lavapipe) silently

@@ -1,0 +1,9 @@
+# Checkpoint tests: no device needed.
+add_executable(ptn_checkpoint_tests
+  tensor_test.cpp
+  format_test.cpp
+  corrupt_test.cpp
+  file_test.cpp
+  run_dir_test.cpp)
+target_link_libraries(ptn_checkpoint_tests PRIVATE ptn_checkpoint GTest::gtest_main ptn_warnings)
+gtest_discover_tests(ptn_checkpoint_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)

@@ -1,0 +1,168 @@
+// The whole PTN training step on a tiny model: its gradient against the CPU reference
+// in double and that against central finite differences (every parameter tensor), a
+// frozen encoder that stays put, and bit-identical results run after run.
+#include <cmath>
+
+#include "nn/losses.h"
+#include "nn/perspective_projection.h"
+#include "nn/train_step.h"
+#include "vk_test.h"
+
+namespace ptn::test {
+namespace {
+
+using nn::Parameters;
+
+constexpr std::uint32_t kBatch = 2;
+
+nn::ModelConfig tiny() { return {2, kBatch}; }
+
+nn::TrainConfig comb(bool update) {
+  nn::TrainConfig c;
+  c.stored_views = nn::view_set(4, 30.0, 90.0);
+  c.views = {0, 3};
+  c.depth_samples = 32;
+  c.lambda_proj = 1.0f;
+  c.lambda_vol = 1.0f;  // both losses, so both gradient paths are checked
+  c.update = update;
+  return c;
+}
+
+// Parameters of magnitude 1/sqrt(fan-in) (the default 0.02 leaves this tiny net's
+// volume at sigmoid(0) = 0.5 everywhere: all ties for the projection's argmax).
+std::vector<float> spread_parameters(const Parameters& p, std::uint32_t seed) {
+  std::vector<float> v(p.size(), 0.0f);
+  for (const auto& e : p.entries()) {
+    const double fan_in = double(nn::numel(e.shape)) / e.shape[0];
+    const auto r = random_floats(nn::numel(e.shape), seed++, -1.0f, 1.0f);
+    for (std::size_t i = 0; i < r.size(); ++i)
+      v[e.offset + i] = static_cast<float>(r[i] * (e.weight ? 1.7 / std::sqrt(fan_in) : 0.1));
+  }
+  return v;
+}
+
+class TrainStepTest : public VkTest {
+ protected:
+  void fill_batch(nn::TrainStep& step, std::uint32_t seed) {
+    ctx().upload(step.images().buffer(), random_floats(step.images().numel(), seed, -1.0f, 1.0f));
+    masks_ = random_floats(step.masks().numel(), seed + 1, 0.0f, 1.0f);
+    ctx().upload(step.masks().buffer(), masks_);
+    volumes_ = random_floats(step.volumes().numel(), seed + 2, 0.0f, 1.0f);
+    for (auto& x : volumes_) x = x > 0.7f ? 1.0f : 0.0f;
+    ctx().upload(step.volumes().buffer(), volumes_);
+  }
+
+  std::vector<float> masks_, volumes_;
+};
+
+// The step's loss and d loss / d volume on the CPU in double, from the references of
+// the projection and the losses.
+struct HostLoss {
+  double loss = 0;
+  std::vector<double> dvolume;
+};
+
+HostLoss host_loss(const nn::TrainConfig& c, const std::vector<double>& volume, const std::vector<float>& masks,
+                   const std::vector<float>& targets, const std::vector<std::uint32_t>& views) {
+  const auto K = static_cast<std::uint32_t>(views.size()), V = static_cast<std::uint32_t>(c.stored_views.size());
+  const nn::Shape vs{kBatch, 1, nn::kVoxels, nn::kVoxels, nn::kVoxels};
+  std::vector<nn::View> angles;
+  for (std::uint32_t k : views) angles.push_back(c.stored_views[k]);
+  const auto cf = nn::projection_cameras(c.camera, angles, kBatch);
+  const std::vector<double> cameras(cf.begin(), cf.end());
+  const nn::SamplingGrid grid = nn::sampling_grid(c.camera, c.depth_samples, c.mask_size, c.mask_size);
+  const auto proj = nn::perspective_projection_forward_reference(volume, vs, cameras, K, grid);
+  std::vector<double> dsil(proj.silhouettes.size());
+  HostLoss out;
+  out.loss = nn::projection_loss_reference(proj.silhouettes, {kBatch, K, c.mask_size, c.mask_size}, masks,
+                                           {kBatch, V, c.mask_size, c.mask_size}, views, c.lambda_proj, dsil);
+  out.dvolume = nn::perspective_projection_backward_reference(dsil, proj.argmax, cameras, K, grid, vs);
+  std::vector<double> dvol(volume.size());
+  out.loss += nn::volume_loss_reference(volume, kBatch, targets, c.lambda_vol, dvol);
+  for (std::size_t i = 0; i < dvol.size(); ++i) out.dvolume[i] += dvol[i];
+  return out;
+}
+
+// The device's whole-step gradient against the CPU reference in double (all parameter
+// tensors), and that reference against central finite differences of its own loss.
+TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
+  nn::PtnModel model(ctx(), tiny());
+  const nn::TrainConfig config = comb(false);
+  nn::TrainStep step(ctx(), model, config);
+  fill_batch(step, 11);
+  const Parameters& p = model.parameters();
+  const std::vector<float> theta = spread_parameters(p, 100);
+  ctx().upload(p.all_values().view, theta);
+  const nn::StepLosses device_loss = step.run(1);
+  const std::vector<float> device_grad = ctx().download<float>(p.all_grads().view);
+
+  const auto input_f = ctx().download<float>(step.images().buffer());
+  const std::vector<double> input(input_f.begin(), input_f.end());
+  auto loss_and_grad = [&](const std::vector<double>& values, bool with_grad) {
+    const auto outs = model.forward_reference(values, input);
+    const HostLoss l = host_loss(config, outs.back(), masks_, volumes_, step.views());
+    return std::make_pair(l.loss, with_grad ? model.backward_reference(values, input, outs, l.dvolume, true)
+                                            : std::vector<double>{});
+  };
+  const std::vector<double> theta_d(theta.begin(), theta.end());
+  const auto [loss, grad] = loss_and_grad(theta_d, true);
+  EXPECT_NEAR(device_loss.total(), loss, 1e-4 * loss);
+
+  std::uint32_t seed = 500;
+  for (const auto& e : p.entries()) {
+    const std::size_t n = nn::numel(e.shape);
+    const std::vector<double> want(grad.begin() + e.offset, grad.begin() + e.offset + n);
+    const std::vector<float> got(device_grad.begin() + e.offset, device_grad.begin() + e.offset + n);
+    // fp32 against fp64 through up to nine layers: relative L2 error below 1e-3.
+    EXPECT_LT(nn::relative_l2_error(got, want), 1e-3) << e.name;
+
+    // Finite differences in double along a random direction within the tensor. Steps of
+    // 1e-6 rarely cross a ReLU kink or an argmax switch, but the loss (about 1e5 here)
+    // loses about 3e-5 to rounding at that step: agreement to 3e-3 relative plus 5e-5
+    // (measured: at most 1.2e-3 relative). A wrong term would be off by far more.
+    const auto r = random_floats(n, seed++, -1.0f, 1.0f);
+    std::vector<double> plus = theta_d, minus = theta_d;
+    double analytic = 0;
+    const double eps = 1e-6;
+    for (std::size_t i = 0; i < n; ++i) {
+      analytic += grad[e.offset + i] * r[i];
+      plus[e.offset + i] += eps * r[i];
+      minus[e.offset + i] -= eps * r[i];
+    }
+    const double numeric = (loss_and_grad(plus, false).first - loss_and_grad(minus, false).first) / (2 * eps);
+    EXPECT_NEAR(numeric, analytic, 3e-3 * std::abs(analytic) + 5e-5) << e.name;
+  }
+}
+
+TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
+  auto train = [&](bool train_encoder) {
+    nn::PtnModel model(ctx(), tiny());
+    nn::TrainConfig c = comb(true);
+    c.train_encoder = train_encoder;
+    c.adam.lr = 1e-2f;
+    nn::TrainStep step(ctx(), model, c);
+    const Parameters& p = model.parameters();
+    ctx().upload(p.all_values().view, spread_parameters(p, 7));
+    std::vector<float> losses;
+    for (std::uint32_t s = 1; s <= 3; ++s) {
+      fill_batch(step, 20 + s);
+      losses.push_back(step.run(s).total());
+    }
+    return std::make_pair(ctx().download<float>(p.all_values().view), losses);
+  };
+  const auto [a, la] = train(true);
+  const auto [b, lb] = train(true);
+  EXPECT_EQ(a, b) << "parameters differ between identical runs";
+  EXPECT_EQ(la, lb);
+
+  const auto [frozen, lf] = train(false);
+  nn::PtnModel probe(ctx(), tiny());
+  const std::vector<float> start = spread_parameters(probe.parameters(), 7);
+  const std::uint64_t d = probe.decoder_offset();
+  EXPECT_TRUE(std::equal(start.begin(), start.begin() + d, frozen.begin())) << "the frozen encoder changed";
+  EXPECT_FALSE(std::equal(start.begin() + d, start.end(), frozen.begin() + d)) << "the decoder did not train";
+  EXPECT_FALSE(std::equal(start.begin(), start.begin() + d, a.begin())) << "the trained encoder did not change";
+}
+
+}  // namespace
+}  // namespace ptn::test
