@@ -66,8 +66,5 @@ add_test(NAME ptn_data_error_no_meshes COMMAND ${expect} "no .obj or .off meshes
   $<TARGET_FILE:ptn-data> meshes --in ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 
 # Tests of the trainer's building blocks, one binary each.
-foreach(part checkpoint export)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(checkpoint)
+add_subdirectory(export)

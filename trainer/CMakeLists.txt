@@ -15,8 +15,5 @@ add_executable(ptn-data ptn_data.cpp)
 target_link_libraries(ptn-data PRIVATE ptn_data ptn_app CLI11::CLI11 ptn_warnings)
 
 # Trainer building blocks (CPU only): checkpoints, exports and plots.
-foreach(part checkpoint export)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+add_subdirectory(checkpoint)
+add_subdirectory(export)
