@@ -17,3 +17,4 @@ target_link_libraries(ptn-data PRIVATE ptn_data ptn_app CLI11::CLI11 ptn_warning
 # Trainer building blocks (CPU only): checkpoints, exports and plots.
 add_subdirectory(checkpoint)
 add_subdirectory(export)
+add_subdirectory(run)

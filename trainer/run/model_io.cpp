@@ -1,0 +1,67 @@
+#include "trainer/run/model_io.h"
+
+#include <charconv>
+
+#include "runtime/error.h"
+
+namespace ptn::run {
+namespace {
+
+std::vector<std::uint64_t> shape64(const nn::Shape& s) { return {s.begin(), s.end()}; }
+
+// Each named part of a flat buffer, downloaded once.
+void add_tensors(ckpt::Checkpoint& c, const std::string& prefix, const nn::Parameters& p,
+                 const std::vector<float>& flat) {
+  for (const auto& e : p.entries()) {
+    const std::span<const float> values(flat.data() + e.offset, nn::numel(e.shape));
+    c.tensors[prefix + e.name] = ckpt::TensorData::from_f32(values, shape64(e.shape));
+  }
+}
+
+void read_tensors(const ckpt::Checkpoint& c, const std::string& prefix, const nn::Parameters& p,
+                  std::vector<float>& flat) {
+  for (const auto& e : p.entries()) {
+    const std::vector<float> v = c.f32(prefix + e.name, shape64(e.shape));
+    std::copy(v.begin(), v.end(), flat.begin() + static_cast<std::ptrdiff_t>(e.offset));
+  }
+}
+
+}  // namespace
+
+ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, bool with_adam) {
+  const nn::Parameters& p = model.parameters();
+  ckpt::Checkpoint c;
+  add_tensors(c, "", p, context.download<float>(p.all_values().view));
+  if (with_adam) {
+    add_tensors(c, "adam.m.", p, context.download<float>(p.all_m().view));
+    add_tensors(c, "adam.v.", p, context.download<float>(p.all_v().view));
+  }
+  c.metadata[kFormatKey] = "ptn-checkpoint 1";
+  c.metadata[kFDimKey] = std::to_string(model.config().f_dim);
+  return c;
+}
+
+std::uint32_t checkpoint_f_dim(const ckpt::Checkpoint& c, const std::string& name) {
+  const auto it = c.metadata.find(kFormatKey);
+  if (it == c.metadata.end() || it->second != "ptn-checkpoint 1")
+    throw rt::Error(name + ": not a PTN model checkpoint (no '" + kFormatKey + "' metadata)");
+  const std::string& text = c.meta(kFDimKey);
+  std::uint32_t f = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), f);
+  if (ec != std::errc() || end != text.data() + text.size()) throw rt::Error(name + ": bad f_dim '" + text + "'");
+  return f;
+}
+
+void load_model(rt::Context& context, nn::PtnModel& model, const ckpt::Checkpoint& c, bool with_adam) {
+  const nn::Parameters& p = model.parameters();
+  std::vector<float> flat(p.size(), 0.0f);
+  read_tensors(c, "", p, flat);
+  context.upload(p.all_values().view, flat);
+  if (!with_adam) return;
+  read_tensors(c, "adam.m.", p, flat);
+  context.upload(p.all_m().view, flat);
+  read_tensors(c, "adam.v.", p, flat);
+  context.upload(p.all_v().view, flat);
+}
+
+}  // namespace ptn::run
