@@ -68,3 +68,14 @@ add_test(NAME ptn_data_error_no_meshes COMMAND ${expect} "no .obj or .off meshes
 # Tests of the trainer's building blocks, one binary each.
 add_subdirectory(checkpoint)
 add_subdirectory(export)
+add_subdirectory(infer)
+
+# ptn-train end to end: interrupted and resumed runs agree bit for bit; one-line errors.
+add_test(NAME ptn_train_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_cli.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
+set_tests_properties(ptn_train_resume PROPERTIES TIMEOUT 600)
+add_test(NAME ptn_train_error_no_data COMMAND ${expect} "/nonexistent/train.ptnd"
+  $<TARGET_FILE:ptn-train> --data /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
+add_test(NAME ptn_train_error_nothing_to_resume COMMAND ${expect} "no readable checkpoint to resume"
+  $<TARGET_FILE:ptn-train> --resume ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader)
+add_test(NAME ptn_train_error_bad_loss COMMAND ${expect} "--loss must be proj, comb or vol"
+  $<TARGET_FILE:ptn-train> --data /nonexistent --loss both --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)

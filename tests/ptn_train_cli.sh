@@ -1,0 +1,24 @@
+#!/bin/sh
+# ptn_train_cli.sh PTN_DATA PTN_TRAIN: a run interrupted and resumed ends bit-identical to
+# one that was never interrupted; checkpoints, log and loss curve appear; a run directory
+# with checkpoints is not overwritten.
+set -eu
+data=$1
+train=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+"$data" synth --categories chair --count 5 --views 4 --test-share 0 --val-share 0.2 --out "$dir/d" >/dev/null 2>&1
+tiny="--data $dir/d --f-dim 2 --batch 2 --checkpoint-every 2 --eval-every 2 --log-every 1 --lr 1e-3"
+"$train" $tiny --steps 6 --out "$dir/a" >/dev/null 2>&1 || { echo "uninterrupted run failed"; "$train" $tiny --steps 6 --out "$dir/a2"; exit 1; }
+"$train" $tiny --steps 3 --out "$dir/b" >/dev/null 2>&1 || { echo "first half failed"; exit 1; }
+"$train" --resume "$dir/b" --steps 6 >/dev/null 2>&1 || { echo "resume failed"; "$train" --resume "$dir/b" --steps 6; exit 1; }
+cmp "$dir/a/step-00000006.safetensors" "$dir/b/step-00000006.safetensors" ||
+  { echo "resumed run differs from the uninterrupted one"; exit 1; }
+for f in log.jsonl loss.png step-00000002.safetensors step-00000004.safetensors; do
+  [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
+done
+[ "$(grep -c '"step"' "$dir/b/log.jsonl")" -eq 6 ] || { echo "resumed log has $(grep -c step "$dir/b/log.jsonl") lines, want 6"; exit 1; }
+grep -q val_iou "$dir/a/log.jsonl" || { echo "no validation IoU in the log"; exit 1; }
+if "$train" $tiny --steps 2 --out "$dir/a" 2>"$dir/err"; then echo "overwrote a run"; exit 1; fi
+grep -q "already holds checkpoints; use --resume" "$dir/err" || { echo "unexpected error: $(cat "$dir/err")"; exit 1; }
+echo ok

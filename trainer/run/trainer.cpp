@@ -1,0 +1,296 @@
+#include "trainer/run/trainer.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <stdexcept>
+
+#include "nn/perspective_projection.h"
+#include "nn/train_step.h"
+#include "trainer/checkpoint/file.h"
+#include "trainer/checkpoint/run_dir.h"
+#include "trainer/data/rng.h"
+#include "trainer/data/render/image_io.h"
+#include "trainer/export/plot.h"
+#include "trainer/progress.h"
+#include "trainer/run/batch.h"
+#include "trainer/run/model_io.h"
+
+namespace ptn::run {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop = true; }
+
+// The host side of one batch, filled while the device runs the previous step.
+struct HostBatch {
+  std::vector<Sample> samples;
+  std::vector<float> images, masks, volumes;
+};
+
+HostBatch draw_batch(data::Rng& rng, const data::Dataset& d, std::uint32_t batch) {
+  HostBatch b;
+  const auto n = static_cast<std::uint32_t>(d.size()), views = d.info().view_count();
+  for (std::uint32_t i = 0; i < batch; ++i) {
+    const std::uint32_t record = rng.below(n), view = rng.below(views);
+    b.samples.push_back({record, view});
+  }
+  return b;
+}
+
+void fill_batch(const data::Dataset& d, HostBatch& b, const nn::TrainStep& step) {
+  b.images.resize(step.images().numel());
+  b.masks.resize(step.masks().numel());
+  b.volumes.resize(step.volumes().numel());
+  fill_images(d, b.samples, b.images);
+  fill_masks(d, b.samples, b.masks);
+  fill_volumes(d, b.samples, b.volumes);
+}
+
+// One line of log.jsonl.
+struct LogLine {
+  std::uint64_t step = 0;
+  double loss = NAN, proj = NAN, vol = NAN, val_iou = NAN, seconds = 0;
+};
+
+std::vector<LogLine> read_log(const fs::path& path, std::uint64_t up_to) {
+  std::vector<LogLine> out;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.contains("step")) continue;
+    LogLine l;
+    l.step = j["step"].get<std::uint64_t>();
+    if (l.step > up_to) continue;  // logged after the checkpoint we resume from
+    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
+    l.loss = num("loss"), l.proj = num("proj"), l.vol = num("vol"), l.val_iou = num("val_iou"), l.seconds = num("seconds");
+    out.push_back(l);
+  }
+  return out;
+}
+
+void append_log(const fs::path& path, const LogLine& l) {
+  nlohmann::json j{{"step", l.step}, {"seconds", l.seconds}};
+  if (!std::isnan(l.loss)) j["loss"] = l.loss, j["proj"] = l.proj, j["vol"] = l.vol;
+  if (!std::isnan(l.val_iou)) j["val_iou"] = l.val_iou;
+  std::ofstream out(path, std::ios::app);
+  out << j.dump() << "\n";
+  if (!out) throw std::runtime_error(path.string() + ": cannot write the log");
+}
+
+void write_loss_curve(const fs::path& path, const std::vector<LogLine>& log) {
+  out::PlotSeries loss{"training loss", {}, out::series_color(0), false};
+  out::PlotSeries iou{"validation IoU", {}, out::series_color(1), true};
+  for (const LogLine& l : log) {
+    if (!std::isnan(l.loss)) loss.points.push_back({double(l.step), l.loss});
+    if (!std::isnan(l.val_iou)) iou.points.push_back({double(l.step), l.val_iou});
+  }
+  out::PlotSpec spec;
+  spec.title = "PTN training";
+  spec.x_label = "step";
+  spec.y_label = "loss (log scale)";
+  spec.log_y = true;
+  spec.series = {loss};
+  data::Image image = out::line_plot(spec);
+  if (!iou.points.empty()) {  // IoU on its own linear plot below the loss
+    out::PlotSpec s2;
+    s2.title = "validation IoU (threshold 0.5)";
+    s2.x_label = "step";
+    s2.y_label = "mean IoU";
+    s2.y_min = 0;
+    s2.series = {iou};
+    const data::Image lower = out::line_plot(s2);
+    data::Image both(image.width, image.height + lower.height, 3);
+    std::copy(image.pixels.begin(), image.pixels.end(), both.pixels.begin());
+    std::copy(lower.pixels.begin(), lower.pixels.end(), both.pixels.begin() + static_cast<std::ptrdiff_t>(image.pixels.size()));
+    image = std::move(both);
+  }
+  data::write_png(path, image);
+}
+
+// Mean IoU (threshold 0.5) of up to `objects` validation objects seen from view 0.
+double evaluate(rt::Context& ctx, const nn::PtnModel& model, rt::Graph& forward, const data::Dataset& val,
+                std::uint32_t objects) {
+  const std::uint32_t B = model.config().batch;
+  const auto n = static_cast<std::uint32_t>(objects ? std::min<std::size_t>(objects, val.size()) : val.size());
+  const std::size_t voxels = std::size_t{nn::kVoxels} * nn::kVoxels * nn::kVoxels;
+  double sum = 0;
+  for (std::uint32_t first = 0; first < n; first += B) {
+    std::vector<Sample> batch;
+    for (std::uint32_t b = 0; b < B; ++b) batch.push_back({std::min(first + b, n - 1), 0});
+    std::vector<float> images(model.input().numel()), truth(B * voxels);
+    fill_images(val, batch, images);
+    fill_volumes(val, batch, truth);
+    ctx.upload(model.input().buffer(), images);
+    forward.run();
+    const std::vector<float> pred = ctx.download<float>(model.volume().buffer());
+    for (std::uint32_t b = 0; b < B && first + b < n; ++b) {
+      std::size_t both = 0, any = 0;
+      for (std::size_t i = b * voxels; i < (b + 1) * voxels; ++i) {
+        const bool p = pred[i] > 0.5f, t = truth[i] > 0.5f;
+        both += p && t;
+        any += p || t;
+      }
+      sum += any ? double(both) / double(any) : 1.0;
+    }
+  }
+  return n ? sum / n : NAN;
+}
+
+}  // namespace
+
+int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume) {
+  std::uint64_t start_step = 0;
+  std::uint64_t rng_state = o.seed;
+  ckpt::Checkpoint resumed;
+  if (resume) {
+    const ckpt::LatestCheckpoint latest = ckpt::latest_checkpoint(run_dir);
+    for (const std::string& s : latest.skipped) std::fprintf(stderr, "warning: %s\n", s.c_str());
+    if (!latest.path) throw std::runtime_error(run_dir.string() + ": no readable checkpoint to resume from");
+    resumed = std::move(latest.checkpoint);
+    TrainOptions stored = TrainOptions::from_json(nlohmann::json::parse(resumed.meta("ptn.train_options")));
+    stored.steps = std::max(stored.steps, o.steps);
+    stored.minutes = o.minutes;
+    o = stored;
+    start_step = resumed.u64("train.step").at(0);
+    rng_state = resumed.u64("train.rng").at(0);
+    std::printf("resuming %s from step %llu (%s)\n", run_dir.string().c_str(),
+                static_cast<unsigned long long>(start_step), latest.path->string().c_str());
+  } else {
+    fs::create_directories(run_dir);
+    if (!ckpt::list_checkpoints(run_dir).empty())
+      throw std::runtime_error(run_dir.string() + ": already holds checkpoints; use --resume to continue it");
+  }
+  o.validate();
+
+  const data::Dataset train_set = data::Dataset::open(o.data / "train.ptnd");
+  check_dataset(train_set, train_set.info().mask_width);
+  std::optional<data::Dataset> val_set;
+  if (fs::exists(o.data / "val.ptnd")) val_set.emplace(data::Dataset::open(o.data / "val.ptnd"));
+  const data::DatasetInfo& info = train_set.info();
+  const double azimuth_step = info.views.size() > 1 ? info.views[1].azimuth - info.views[0].azimuth : 15.0;
+
+  nn::PtnModel model(ctx, {o.f_dim, o.batch});
+  nn::TrainConfig tc;
+  tc.camera = info.camera;
+  tc.stored_views = info.views;
+  tc.views = o.view_indices(info.view_count(), azimuth_step);
+  tc.depth_samples = o.depth_samples;
+  tc.mask_size = info.mask_width;
+  std::tie(tc.lambda_proj, tc.lambda_vol) = o.lambdas();
+  tc.train_encoder = o.train_encoder;
+  tc.adam.lr = o.lr;
+  tc.adam.weight_decay = o.weight_decay;
+  tc.decay = o.decoupled_decay ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2;
+  nn::TrainStep step(ctx, model, tc);
+  if (resume) load_model(ctx, model, resumed, true);
+  else ctx.upload(model.parameters().all_values().view, model.parameters().initial_values(o.seed));
+
+  // The original's targets: the ground-truth volume projected by the same projector.
+  rt::Graph project_truth(ctx);
+  rt::Buffer truth_argmax;
+  nn::Tensor all_cameras;
+  if (o.silhouettes == "projected") {
+    all_cameras = nn::Tensor(ctx, {o.batch, info.view_count(), 4, 4}, "all cameras");
+    ctx.upload(all_cameras.buffer(), nn::projection_cameras(info.camera, info.views, o.batch));
+    truth_argmax = ctx.buffer(step.masks().numel() * 4, rt::MemoryKind::Device, "target argmax");
+    nn::perspective_projection_forward(project_truth, step.volumes(), all_cameras,
+                                       nn::sampling_grid(info.camera, o.depth_samples, tc.mask_size, tc.mask_size),
+                                       step.masks(), truth_argmax);
+  }
+  rt::Graph forward(ctx);
+  model.record_forward(forward);
+
+  const fs::path log_path = run_dir / "log.jsonl";
+  std::vector<LogLine> log = resume ? read_log(log_path, start_step) : std::vector<LogLine>{};
+  {  // the log as of the checkpoint: lines written after it are replayed anew
+    std::ofstream rewrite(log_path, std::ios::trunc);
+  }
+  for (const LogLine& l : log) append_log(log_path, l);
+
+  data::Rng rng(rng_state);
+  // The generator's state before the next batch was drawn: what a resumed run starts from.
+  std::uint64_t rng_at_next = rng.state();
+  auto save = [&](std::uint64_t at) {
+    ckpt::Checkpoint c = save_model(ctx, model, true);
+    c.metadata["ptn.train_options"] = o.to_json().dump();
+    c.tensors["train.step"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{at}, {1});
+    c.tensors["train.rng"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{rng_at_next}, {1});
+    ckpt::write_checkpoint(ckpt::checkpoint_path(run_dir, at), c);
+    write_loss_curve(run_dir / "loss.png", log);
+  };
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::printf("training %s: PTN f_dim %u, %llu parameters, batch %u x %zu views, loss %s (%g/%g), %s silhouettes, on %s\n",
+              run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
+              tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(),
+              ctx.info().name.c_str());
+  Progress progress("train", o.steps, "steps");
+  const auto t0 = Clock::now();
+  const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
+  auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+  HostBatch next = draw_batch(rng, train_set, o.batch);
+  fill_batch(train_set, next, step);
+  std::uint64_t s = start_step;
+  double smoothed = NAN;
+  int status = 0;
+  while (s < o.steps) {
+    HostBatch current = std::move(next);
+    ctx.upload(step.images().buffer(), current.images);
+    ctx.upload(step.masks().buffer(), current.masks);
+    ctx.upload(step.volumes().buffer(), current.volumes);
+    if (o.silhouettes == "projected") project_truth.run();
+    // The next batch is drawn (in order, for resume) and filled while the device works.
+    rng_at_next = rng.state();
+    next = draw_batch(rng, train_set, o.batch);
+    auto filling = std::async(std::launch::async, [&] { fill_batch(train_set, next, step); });
+    const nn::StepLosses losses = step.run(static_cast<std::uint32_t>(s + 1));
+    filling.get();
+    ++s;
+    if (!std::isfinite(losses.total())) {
+      std::fprintf(stderr, "error: the loss is %g at step %llu; stopping, the last checkpoint is kept\n",
+                   losses.total(), static_cast<unsigned long long>(s));
+      return 1;
+    }
+    smoothed = std::isnan(smoothed) ? losses.total() : 0.95 * smoothed + 0.05 * losses.total();
+    LogLine line{s, losses.total(), losses.projection, losses.volume, NAN, elapsed()};
+    if (val_set && o.eval_every && s % o.eval_every == 0) line.val_iou = evaluate(ctx, model, forward, *val_set, o.eval_objects);
+    if (s % o.log_every == 0 || !std::isnan(line.val_iou) || s == o.steps) {
+      log.push_back(line);
+      append_log(log_path, line);
+    }
+    char extra[96];
+    std::snprintf(extra, sizeof extra, "loss %.4g%s", smoothed,
+                  std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str());
+    progress.update(s - start_step, extra);
+    const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
+    if (s % o.checkpoint_every == 0 || s == o.steps || g_stop || out_of_time) save(s);
+    if (g_stop) {
+      std::printf("\ninterrupted at step %llu; checkpoint written, continue with --resume %s\n",
+                  static_cast<unsigned long long>(s), run_dir.string().c_str());
+      status = 130;
+      break;
+    }
+    if (out_of_time) {
+      std::printf("\ntime limit of %g minutes reached at step %llu; checkpoint written\n", o.minutes,
+                  static_cast<unsigned long long>(s));
+      break;
+    }
+  }
+  progress.finish("loss " + std::to_string(smoothed));
+  std::printf("run %s: %llu steps, checkpoints and log.jsonl, loss curve loss.png\n", run_dir.string().c_str(),
+              static_cast<unsigned long long>(s));
+  return status;
+}
+
+}  // namespace ptn::run
