@@ -6,7 +6,7 @@ include(GoogleTest)
 # Every tests/*_test.cpp joins the one test binary.
 file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
-target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data GTest::gtest ptn_warnings)
+target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data ptn_run GTest::gtest ptn_warnings)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 300)
@@ -79,3 +79,4 @@ add_test(NAME ptn_train_error_nothing_to_resume COMMAND ${expect} "no readable c
   $<TARGET_FILE:ptn-train> --resume ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader)
 add_test(NAME ptn_train_error_bad_loss COMMAND ${expect} "--loss must be proj, comb or vol"
   $<TARGET_FILE:ptn-train> --data /nonexistent --loss both --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
+add_subdirectory(infer)

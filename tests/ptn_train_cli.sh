@@ -19,6 +19,10 @@ for f in log.jsonl loss.png step-00000002.safetensors step-00000004.safetensors;
 done
 [ "$(grep -c '"step"' "$dir/b/log.jsonl")" -eq 6 ] || { echo "resumed log has $(grep -c step "$dir/b/log.jsonl") lines, want 6"; exit 1; }
 grep -q val_iou "$dir/a/log.jsonl" || { echo "no validation IoU in the log"; exit 1; }
+# PTN-Comb on the original's projected targets, narrow views, frozen encoder.
+"$train" $tiny --steps 2 --loss comb --silhouettes projected --views narrow --freeze-encoder --out "$dir/c" \
+  >/dev/null 2>&1 || { echo "comb / projected run failed"; exit 1; }
+grep -q '"vol":[1-9]' "$dir/c/log.jsonl" || { echo "comb run logged no volume loss"; exit 1; }
 if "$train" $tiny --steps 2 --out "$dir/a" 2>"$dir/err"; then echo "overwrote a run"; exit 1; fi
 grep -q "already holds checkpoints; use --resume" "$dir/err" || { echo "unexpected error: $(cat "$dir/err")"; exit 1; }
 echo ok

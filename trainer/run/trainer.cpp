@@ -234,7 +234,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
               run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
               tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(),
               ctx.info().name.c_str());
-  Progress progress("train", o.steps, "steps");
+  Progress progress("train", o.steps - start_step, "steps");
   const auto t0 = Clock::now();
   const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
@@ -269,9 +269,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
       log.push_back(line);
       append_log(log_path, line);
     }
-    char extra[96];
-    std::snprintf(extra, sizeof extra, "loss %.4g%s", smoothed,
-                  std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str());
+    char extra[160];
+    std::snprintf(extra, sizeof extra, "loss %.4g%s%s", smoothed,
+                  std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str(),
+                  o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
     progress.update(s - start_step, extra);
     const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
     if (s % o.checkpoint_every == 0 || s == o.steps || g_stop || out_of_time) save(s);

@@ -1,0 +1,64 @@
+// ptn-train's options: loss weights from --loss, the view subsets of the paper, presets,
+// validation, and the JSON a checkpoint stores them in.
+#include <gtest/gtest.h>
+
+#include "trainer/run/options.h"
+
+namespace ptn::run {
+namespace {
+
+TEST(TrainOptions, LossNamesGiveThePapersWeights) {
+  TrainOptions o;
+  o.loss = "proj";
+  EXPECT_EQ(o.lambdas(), std::make_pair(1.0f, 0.0f));
+  o.loss = "comb";
+  EXPECT_EQ(o.lambdas(), std::make_pair(1.0f, 1.0f));
+  o.loss = "vol";
+  EXPECT_EQ(o.lambdas(), std::make_pair(0.0f, 1.0f));
+  o.lambda_proj = 10.0f;  // explicit weights win
+  EXPECT_EQ(o.lambdas(), std::make_pair(10.0f, 1.0f));
+}
+
+TEST(TrainOptions, ViewSubsetsOfThePaper) {
+  TrainOptions o;
+  EXPECT_EQ(o.view_indices(24, 15).size(), 24u);
+  o.views = "narrow";  // chair-N: 0 .. 105 degrees
+  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  o.views = "sparse";  // chair-S: every 45 degrees
+  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 3, 6, 9, 12, 15, 18, 21}));
+  o.views = "0,6,12";
+  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 6, 12}));
+  for (const char* bad : {"0,24", "a", "1,,2", ""}) {
+    o.views = bad;
+    EXPECT_THROW(o.view_indices(24, 15), std::invalid_argument) << bad;
+  }
+}
+
+TEST(TrainOptions, PresetsValidationAndJson) {
+  TrainOptions o;
+  EXPECT_TRUE(apply_preset("small", o));
+  EXPECT_EQ(o.f_dim, 16u);
+  EXPECT_TRUE(apply_preset("paper", o));
+  EXPECT_EQ(o.f_dim, 64u);
+  EXPECT_FALSE(apply_preset("huge", o));
+  o.validate();
+  o.loss = "both";
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o.loss = "proj";
+  o.lambda_proj = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+
+  TrainOptions a;
+  a.data = "/data/chairs";
+  a.views = "sparse";
+  a.lr = 3e-4f;
+  a.decoupled_decay = true;
+  a.minutes = 2.5;
+  const TrainOptions b = TrainOptions::from_json(nlohmann::json::parse(a.to_json().dump()));
+  EXPECT_EQ(b.to_json(), a.to_json());
+  EXPECT_EQ(b.data, a.data);
+  EXPECT_EQ(b.lr, a.lr);
+}
+
+}  // namespace
+}  // namespace ptn::run
