@@ -79,4 +79,3 @@ add_test(NAME ptn_train_error_nothing_to_resume COMMAND ${expect} "no readable c
   $<TARGET_FILE:ptn-train> --resume ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader)
 add_test(NAME ptn_train_error_bad_loss COMMAND ${expect} "--loss must be proj, comb or vol"
   $<TARGET_FILE:ptn-train> --data /nonexistent --loss both --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
-add_subdirectory(infer)

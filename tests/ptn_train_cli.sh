@@ -23,6 +23,11 @@ grep -q val_iou "$dir/a/log.jsonl" || { echo "no validation IoU in the log"; exi
 "$train" $tiny --steps 2 --loss comb --silhouettes projected --views narrow --freeze-encoder --out "$dir/c" \
   >/dev/null 2>&1 || { echo "comb / projected run failed"; exit 1; }
 grep -q '"vol":[1-9]' "$dir/c/log.jsonl" || { echo "comb run logged no volume loss"; exit 1; }
+# A config file sets options, and the command line overrides it.
+printf 'steps = 2\nf-dim = 2\nbatch = 2\nlog-every = 1\n' >"$dir/run.toml"
+"$train" --data "$dir/d" --config-file "$dir/run.toml" --batch 3 --out "$dir/f" >"$dir/out" 2>&1 || { echo "config file run failed"; exit 1; }
+grep -q "f_dim 2, .*batch 3 x" "$dir/out" || { echo "config file not applied: $(head -1 "$dir/out")"; exit 1; }
+[ -s "$dir/f/step-00000002.safetensors" ] || { echo "config file run: no step-2 checkpoint"; exit 1; }
 if "$train" $tiny --steps 2 --out "$dir/a" 2>"$dir/err"; then echo "overwrote a run"; exit 1; fi
 grep -q "already holds checkpoints; use --resume" "$dir/err" || { echo "unexpected error: $(cat "$dir/err")"; exit 1; }
 echo ok

@@ -1,0 +1,175 @@
+// ptn-eval: evaluates a checkpoint by the paper's protocol: every object of a split seen
+// from every one of its views, IoU per instance at 0.5, with the mean-shape and
+// nearest-neighbour baselines from the training split (docs/training.md).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "runtime/context.h"
+#include "trainer/data/error.h"
+#include "trainer/data/render/image_io.h"
+#include "trainer/infer/baselines.h"
+#include "trainer/infer/error.h"
+#include "trainer/infer/identity.h"
+#include "trainer/infer/iou.h"
+#include "trainer/infer/nearest.h"
+#include "trainer/infer/predictor.h"
+#include "trainer/infer/report.h"
+#include "trainer/infer/tally.h"
+#include "trainer/progress.h"
+#include "trainer/run/batch.h"
+
+namespace fs = std::filesystem;
+using namespace ptn;
+using infer::InferError;
+
+namespace {
+
+struct EvalOptions {
+  fs::path checkpoint, data, out = "eval";
+  std::string split = "test";
+  std::uint32_t limit = 0, batch = 24, nn_samples = 2000;
+  rt::ContextOptions context;
+};
+
+// A split of the dataset directory, checked against what the model takes.
+data::Dataset open_split(const fs::path& dir, const std::string& split) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InferError(dir.string() + ": no such dataset directory");
+  const fs::path path = dir / (split + ".ptnd");
+  if (!fs::exists(path, ec)) throw InferError(path.string() + ": no such split in the dataset");
+  data::Dataset d = data::Dataset::open(path);
+  try {
+    run::check_dataset(d, d.info().mask_width);
+  } catch (const data::DataError& e) {
+    throw InferError(std::string("dataset incompatible with the model: ") + e.what());
+  }
+  if (d.size() == 0) throw InferError(path.string() + ": no objects");
+  return d;
+}
+
+// The volume of a training sample's object, as floats.
+void train_volume(const data::Dataset& train, const run::Sample& s, std::vector<float>& out) {
+  data::unpack_volume(train.record(s.record), std::span<float>(out));
+}
+
+int run_eval(const EvalOptions& o) {
+  const ckpt::Checkpoint checkpoint = infer::read_model_checkpoint(o.checkpoint);
+  const data::Dataset test = open_split(o.data, o.split);
+  const data::Dataset train = open_split(o.data, "train");
+  const std::uint32_t views = test.info().view_count();
+  const std::size_t objects = o.limit > 0 ? std::min<std::size_t>(o.limit, test.size()) : test.size();
+  std::vector<run::Sample> inputs;
+  for (std::uint32_t r = 0; r < objects; ++r)
+    for (std::uint32_t v = 0; v < views; ++v) inputs.push_back({r, v});
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec || !fs::is_directory(o.out, ec)) throw InferError(o.out.string() + ": cannot create the output directory");
+
+  rt::Context context(o.context);
+  infer::Predictor predictor(context, checkpoint, o.checkpoint.string(), o.batch);
+  infer::IdentityEncoder encoder(context, predictor.model());
+
+  // Baselines from the training split.
+  const std::vector<float> mean = infer::mean_shape(train);
+  const std::vector<run::Sample> candidates = infer::training_subsample(train, o.nn_samples);
+  std::vector<float> candidate_images = infer::sample_images(train, candidates);
+  const infer::NearestIndex by_codes(encoder.encode(candidate_images), encoder.dim());
+  const infer::NearestIndex by_pixels(std::move(candidate_images), infer::kImageFloats);
+
+  const std::string n_cand = std::to_string(candidates.size());
+  infer::IouTally tally(
+      {{"model", "the checkpoint's model (f_dim " + std::to_string(predictor.model().config().f_dim) + ")"},
+       {"mean_shape", "voxel-wise mean of the " + std::to_string(train.size()) +
+                          " training volumes, thresholded at 0.5, for every input"},
+       {"nn", "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, among " +
+                  n_cand + " training pairs (the paper used VGG fc6 features, which cannot be downloaded here)"},
+       {"nn_identity", "volume of the training (object, view) nearest by the model's " +
+                           std::to_string(encoder.dim()) + "-value identity code (encoder.identity), among the same " +
+                           n_cand + " pairs"}},
+      views, test.info().categories);
+
+  Progress progress("eval " + o.split, inputs.size(), "inputs");
+  std::vector<float> neighbour(infer::kVolumeFloats);
+  for (std::size_t first = 0; first < inputs.size(); first += o.batch) {
+    const std::span<const run::Sample> chunk =
+        std::span(inputs).subspan(first, std::min<std::size_t>(o.batch, inputs.size() - first));
+    const std::vector<float> images = infer::sample_images(test, chunk);
+    const std::vector<float> truth = infer::sample_volumes(test, chunk);
+    const std::vector<float> predicted = predictor.predict(images);
+    const std::vector<std::size_t> nn_pixels = by_pixels.nearest(images);
+    const std::vector<std::size_t> nn_codes = by_codes.nearest(encoder.encode(images));
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      const std::span<const float> t = std::span(truth).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats);
+      const std::uint32_t view = chunk[i].view, category = test.record(chunk[i].record).category;
+      tally.add(0, view, category,
+                infer::voxel_iou(std::span(predicted).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats), t));
+      tally.add(1, view, category, infer::voxel_iou(mean, t));
+      train_volume(train, candidates[nn_pixels[i]], neighbour);
+      tally.add(2, view, category, infer::voxel_iou(neighbour, t));
+      train_volume(train, candidates[nn_codes[i]], neighbour);
+      tally.add(3, view, category, infer::voxel_iou(neighbour, t));
+    }
+    char extra[64];
+    std::snprintf(extra, sizeof extra, "model IoU %.4f", tally.mean(0));
+    progress.update(first + chunk.size(), extra);
+  }
+  progress.finish();
+  infer::check_validation(context);
+
+  std::printf("%s split of %s: %zu objects x %u views = %zu inputs, IoU at 0.5\n", o.split.c_str(),
+              o.data.string().c_str(), objects, views, inputs.size());
+  std::printf("%s", infer::iou_table(tally).c_str());
+  for (const infer::Method& m : tally.methods()) std::printf("  %s: %s\n", m.name.c_str(), m.description.c_str());
+
+  const std::vector<nn::View>& view_angles = test.info().views;
+  infer::EvalInfo info;
+  info.checkpoint = o.checkpoint.string();
+  info.dataset = o.data.string();
+  info.split = o.split;
+  info.f_dim = predictor.model().config().f_dim;
+  info.objects = objects;
+  info.inputs = inputs.size();
+  info.nn_candidates = candidates.size();
+  infer::write_text(o.out / "iou_per_view.csv", infer::view_csv(tally, view_angles));
+  data::write_png(o.out / "iou_per_view.png", infer::view_plot(tally, view_angles));
+  infer::write_text(o.out / "eval.json", infer::eval_json(tally, view_angles, info));
+  std::printf("wrote %s, iou_per_view.csv and iou_per_view.png\n", (o.out / "eval.json").string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("ptn-eval: IoU of a trained PTN model on a dataset split, with the paper's baselines");
+  EvalOptions o;
+  app.add_option("--checkpoint", o.checkpoint, "model checkpoint (.safetensors)")->required();
+  app.add_option("--data", o.data, "dataset directory (ptn-data); baselines come from its train split")->required();
+  app.add_option("--split", o.split, "split to evaluate")->check(CLI::IsMember({"test", "val", "train"}))
+      ->capture_default_str();
+  app.add_option("--out", o.out, "directory for eval.json, iou_per_view.csv and iou_per_view.png")
+      ->capture_default_str();
+  app.add_option("--limit", o.limit, "evaluate only the first N objects (0: all)")->capture_default_str();
+  app.add_option("--batch", o.batch, "inputs per model replay")->check(CLI::Range(1u, 256u))->capture_default_str();
+  app.add_option("--nn-samples", o.nn_samples, "training (object, view) pairs searched by the nearest neighbours")
+      ->check(CLI::Range(1u, 100000u))->capture_default_str();
+  app.add_option("--device", o.context.device, "device index or name substring (default: $PTN_DEVICE, else the best)");
+  app.add_flag("--validation", o.context.validation, "enable the validation layer with synchronization checks");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  try {
+    return run_eval(o);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}
