@@ -37,6 +37,19 @@ double device_seconds(rt::Graph& graph, benchmark::State& state) {
   return ms * 1e-3;
 }
 
+// Replays `graph` once untimed, then once per iteration; returns the total device seconds.
+double timed_replays(rt::Graph& graph, benchmark::State& state) {
+  graph.run();
+  double total = 0;
+  for (auto _ : state) {
+    const double s = device_seconds(graph, state);
+    if (s < 0) break;
+    total += s;
+    state.SetIterationTime(s);
+  }
+  return total;
+}
+
 // Host wall time of one replay of `graph`, in seconds.
 double host_seconds(rt::Graph& graph) {
   const auto start = Clock::now();
@@ -102,14 +115,7 @@ void BM_CopyBandwidth(benchmark::State& state) {
   rt::Buffer dst = context().buffer(bytes, rt::MemoryKind::Device, "dst");
   rt::Graph graph(context());
   graph.copy(src, dst);
-  graph.run();
-  double total = 0;
-  for (auto _ : state) {
-    const double s = device_seconds(graph, state);
-    if (s < 0) break;
-    total += s;
-    state.SetIterationTime(s);
-  }
+  const double total = timed_replays(graph, state);
   const double moved = 2.0 * static_cast<double>(bytes) * static_cast<double>(state.iterations());
   state.SetBytesProcessed(static_cast<std::int64_t>(moved));
   state.counters["GB_per_s"] = total > 0 ? moved * 1e-9 / total : 0;
@@ -152,14 +158,7 @@ void BM_Load(benchmark::State& state) {
   ctx.upload(a, std::vector<float>(16384, 1.0f));
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
-  graph.run();
-  double total = 0;
-  for (auto _ : state) {
-    const double s = device_seconds(graph, state);
-    if (s < 0) break;
-    total += s;
-    state.SetIterationTime(s);
-  }
+  const double total = timed_replays(graph, state);
   state.SetLabel(state.range(0) ? "uniform buffer" : "storage buffer");
   if (total > 0) state.counters["GB_per_s"] = 1024.0 * 8 * 1024 * 16 * state.iterations() / total * 1e-9;
 }
@@ -178,14 +177,7 @@ void BM_FmaTile(benchmark::State& state) {
   ctx.upload(a, std::vector<float>(64, 1.0f));
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
-  graph.run();
-  double total = 0;
-  for (auto _ : state) {
-    const double s = device_seconds(graph, state);
-    if (s < 0) break;
-    total += s;
-    state.SetIterationTime(s);
-  }
+  const double total = timed_replays(graph, state);
   const double flops = 2.0 * 1024 * 8 * 1024 * 8 * static_cast<double>(state.range(0));
   if (total > 0) state.counters["GFLOP_per_s"] = flops * state.iterations() / total * 1e-9;
 }

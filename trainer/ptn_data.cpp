@@ -17,6 +17,7 @@
 #include "trainer/data/render/image_io.h"
 #include "trainer/data/synth/synth.h"
 #include "trainer/progress.h"
+#include "trainer/cli.h"
 
 namespace fs = std::filesystem;
 using namespace ptn::data;
@@ -276,15 +277,8 @@ int main(int argc, char** argv) {
   preview->add_option("--objects", preview_objects, "objects (rows)")->check(CLI::Range(1u, 256u))->capture_default_str();
   preview->add_option("--views", preview_views, "views per object")->check(CLI::Range(1u, 64u))->capture_default_str();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-  try {
+  if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
+  return ptn::run_reporting_errors([&]() -> int {
     if (shapenet->parsed()) {
       std::vector<std::string> select = synsets;
       select.insert(select.end(), shapenet_categories.begin(), shapenet_categories.end());
@@ -294,9 +288,6 @@ int main(int argc, char** argv) {
     if (synth->parsed()) return run_synth(synth_o, synth_categories_list, count, seed);
     if (info->parsed()) return run_info(dataset, verify);
     if (preview->parsed()) return run_preview(dataset, sheet, preview_objects, preview_views);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
-  }
-  return 1;
+  });
 }

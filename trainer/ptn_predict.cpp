@@ -20,6 +20,7 @@
 #include "trainer/infer/input.h"
 #include "trainer/infer/predictor.h"
 #include "trainer/run/batch.h"
+#include "trainer/cli.h"
 
 namespace fs = std::filesystem;
 using namespace ptn;
@@ -101,18 +102,6 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "output prefix: writes PREFIX.npy, .binvox, .obj and .png")->required();
   app.add_option("--device", o.context.device, "device index or name substring (default: $PTN_DEVICE, else the best)");
   app.add_flag("--validation", o.context.validation, "enable the validation layer with synchronization checks");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-  try {
-    return run_predict(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
+  return ptn::run_reporting_errors([&] { return run_predict(o); });
 }

@@ -5,6 +5,7 @@
 
 #include "runtime/context.h"
 #include "trainer/run/trainer.h"
+#include "trainer/cli.h"
 
 int main(int argc, char** argv) {
   using ptn::run::TrainOptions;
@@ -49,15 +50,8 @@ int main(int argc, char** argv) {
   app.add_option("--log-every", o.log_every, "steps between log lines")->capture_default_str();
   app.add_option("--device", device, "Vulkan device index or name substring (or PTN_DEVICE)");
   app.add_flag("--validation", validation, "Vulkan validation layer with synchronization validation");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-  try {
+  if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
+  return ptn::run_reporting_errors([&]() -> int {
     if (resume.empty() == out.empty()) throw std::invalid_argument("give either --out (a new run) or --resume (a run to continue)");
     if (resume.empty() && o.data.empty()) throw std::invalid_argument("--data is required for a new run");
     o.train_encoder = !freeze;
@@ -66,8 +60,5 @@ int main(int argc, char** argv) {
     co.validation = validation;
     ptn::rt::Context ctx(co);
     return ptn::run::train(ctx, o, resume.empty() ? out : resume, !resume.empty());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

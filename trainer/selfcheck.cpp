@@ -12,6 +12,7 @@
 #include "runtime/context.h"
 #include "runtime/error.h"
 #include "runtime/graph.h"
+#include "trainer/cli.h"
 
 namespace {
 
