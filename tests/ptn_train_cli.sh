@@ -1,7 +1,8 @@
 #!/bin/sh
 # ptn_train_cli.sh PTN_DATA PTN_TRAIN: a run interrupted and resumed ends bit-identical to
-# one that was never interrupted; checkpoints, log and loss curve appear; a run directory
-# with checkpoints is not overwritten.
+# one that was never interrupted, and to a second run with the same seed; checkpoints, log
+# and loss curve appear; PTN-Comb on projected targets and config files work; a run
+# directory with checkpoints is not overwritten.
 set -eu
 data=$1
 train=$2
@@ -14,6 +15,9 @@ tiny="--data $dir/d --f-dim 2 --batch 2 --checkpoint-every 2 --eval-every 2 --lo
 "$train" --resume "$dir/b" --steps 6 >/dev/null 2>&1 || { echo "resume failed"; "$train" --resume "$dir/b" --steps 6; exit 1; }
 cmp "$dir/a/step-00000006.safetensors" "$dir/b/step-00000006.safetensors" ||
   { echo "resumed run differs from the uninterrupted one"; exit 1; }
+"$train" $tiny --steps 6 --out "$dir/a-again" >/dev/null 2>&1 || { echo "second run failed"; exit 1; }
+cmp "$dir/a/step-00000006.safetensors" "$dir/a-again/step-00000006.safetensors" ||
+  { echo "two runs with the same seed differ"; exit 1; }
 for f in log.jsonl loss.png step-00000002.safetensors step-00000004.safetensors; do
   [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
 done
