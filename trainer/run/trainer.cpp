@@ -14,11 +14,10 @@
 #include "trainer/checkpoint/file.h"
 #include "trainer/checkpoint/run_dir.h"
 #include "trainer/data/rng.h"
-#include "trainer/data/render/image_io.h"
-#include "trainer/export/plot.h"
 #include "trainer/progress.h"
 #include "trainer/run/batch.h"
 #include "trainer/run/model_io.h"
+#include "trainer/run/run_log.h"
 
 namespace ptn::run {
 namespace {
@@ -52,68 +51,6 @@ void fill_batch(const data::Dataset& d, HostBatch& b, const nn::TrainStep& step)
   fill_images(d, b.samples, b.images);
   fill_masks(d, b.samples, b.masks);
   fill_volumes(d, b.samples, b.volumes);
-}
-
-// One line of log.jsonl.
-struct LogLine {
-  std::uint64_t step = 0;
-  double loss = NAN, proj = NAN, vol = NAN, val_iou = NAN, seconds = 0;
-};
-
-std::vector<LogLine> read_log(const fs::path& path, std::uint64_t up_to) {
-  std::vector<LogLine> out;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.contains("step")) continue;
-    LogLine l;
-    l.step = j["step"].get<std::uint64_t>();
-    if (l.step > up_to) continue;  // logged after the checkpoint we resume from
-    auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
-    l.loss = num("loss"), l.proj = num("proj"), l.vol = num("vol"), l.val_iou = num("val_iou"), l.seconds = num("seconds");
-    out.push_back(l);
-  }
-  return out;
-}
-
-void append_log(const fs::path& path, const LogLine& l) {
-  nlohmann::json j{{"step", l.step}, {"seconds", l.seconds}};
-  if (!std::isnan(l.loss)) j["loss"] = l.loss, j["proj"] = l.proj, j["vol"] = l.vol;
-  if (!std::isnan(l.val_iou)) j["val_iou"] = l.val_iou;
-  std::ofstream out(path, std::ios::app);
-  out << j.dump() << "\n";
-  if (!out) throw std::runtime_error(path.string() + ": cannot write the log");
-}
-
-void write_loss_curve(const fs::path& path, const std::vector<LogLine>& log) {
-  out::PlotSeries loss{"training loss", {}, out::series_color(0), false};
-  out::PlotSeries iou{"validation IoU", {}, out::series_color(1), true};
-  for (const LogLine& l : log) {
-    if (!std::isnan(l.loss)) loss.points.push_back({double(l.step), l.loss});
-    if (!std::isnan(l.val_iou)) iou.points.push_back({double(l.step), l.val_iou});
-  }
-  out::PlotSpec spec;
-  spec.title = "PTN training";
-  spec.x_label = "step";
-  spec.y_label = "loss (log scale)";
-  spec.log_y = true;
-  spec.series = {loss};
-  data::Image image = out::line_plot(spec);
-  if (!iou.points.empty()) {  // IoU on its own linear plot below the loss
-    out::PlotSpec s2;
-    s2.title = "validation IoU (threshold 0.5)";
-    s2.x_label = "step";
-    s2.y_label = "mean IoU";
-    s2.y_min = 0;
-    s2.series = {iou};
-    const data::Image lower = out::line_plot(s2);
-    data::Image both(image.width, image.height + lower.height, 3);
-    std::copy(image.pixels.begin(), image.pixels.end(), both.pixels.begin());
-    std::copy(lower.pixels.begin(), lower.pixels.end(), both.pixels.begin() + static_cast<std::ptrdiff_t>(image.pixels.size()));
-    image = std::move(both);
-  }
-  data::write_png(path, image);
 }
 
 // Mean IoU (threshold 0.5) of up to `objects` validation objects seen from view 0.
