@@ -34,4 +34,13 @@ grep -q "f_dim 2, .*batch 3 x" "$dir/out" || { echo "config file not applied: $(
 [ -s "$dir/f/step-00000002.safetensors" ] || { echo "config file run: no step-2 checkpoint"; exit 1; }
 if "$train" $tiny --steps 2 --out "$dir/a" 2>"$dir/err"; then echo "overwrote a run"; exit 1; fi
 grep -q "already holds checkpoints; use --resume" "$dir/err" || { echo "unexpected error: $(cat "$dir/err")"; exit 1; }
+
+# Bad input: a dataset the model cannot take, a run whose only checkpoint is truncated.
+"$data" synth --categories chair --count 2 --views 2 --image-size 32 --test-share 0 --out "$dir/d32" >/dev/null 2>&1
+if "$train" --data "$dir/d32" --f-dim 2 --batch 2 --steps 1 --out "$dir/g" 2>"$dir/err"; then echo "trained on 32x32 images"; exit 1; fi
+grep -q "error: .*image" "$dir/err" || { echo "unexpected error for 32x32 images: $(cat "$dir/err")"; exit 1; }
+mkdir -p "$dir/t"
+head -c 1000 "$dir/a/step-00000002.safetensors" >"$dir/t/step-00000002.safetensors"
+if "$train" --resume "$dir/t" 2>"$dir/err"; then echo "resumed from a truncated checkpoint"; exit 1; fi
+grep -q "no readable checkpoint" "$dir/err" || { echo "unexpected error for a truncated checkpoint: $(cat "$dir/err")"; exit 1; }
 echo ok
