@@ -29,11 +29,11 @@ std::uint64_t name_hash(const std::string& name) {
 
 }  // namespace
 
-void Parameters::add(std::string name, Shape shape, bool weight) {
+void Parameters::add(std::string name, Shape shape, std::uint32_t fan_in) {
   if (allocated_) throw rt::Error("parameter " + name + ": added after allocate()");
   for (const Entry& e : entries_)
     if (e.name == name) throw rt::Error("parameter " + name + ": added twice");
-  Entry e{std::move(name), std::move(shape), size_, weight};
+  Entry e{std::move(name), std::move(shape), size_, fan_in};
   size_ += (numel(e.shape) + kAlignFloats - 1) / kAlignFloats * kAlignFloats;
   entries_.push_back(std::move(e));
 }
@@ -65,17 +65,18 @@ TensorView Parameters::view(const Tensor& t, const Entry& e) const {
   return {t.buffer().view(e.offset * sizeof(float), numel(e.shape) * sizeof(float)), e.shape};
 }
 
-std::vector<float> Parameters::initial_values(std::uint64_t seed) const {
+std::vector<float> Parameters::initial_values(std::uint64_t seed, Init init) const {
   std::vector<float> out(size_, 0.0f);
   for (const Entry& e : entries_) {
-    if (!e.weight) continue;  // biases start at zero
+    if (e.fan_in == 0) continue;  // biases start at zero
+    const double std_dev = init == Init::Tf ? 0.02 : std::sqrt(2.0 / e.fan_in);
     std::uint64_t state = seed ^ name_hash(e.name);
     for (std::uint64_t i = 0; i < numel(e.shape); ++i) {
       double z;
       do {  // Box-Muller, redrawn outside 2 std, as tf.truncated_normal does
         z = std::sqrt(-2.0 * std::log(uniform01(state))) * std::cos(6.283185307179586 * uniform01(state));
       } while (std::abs(z) > 2.0);
-      out[e.offset + i] = static_cast<float>(0.02 * z);
+      out[e.offset + i] = static_cast<float>(std_dev * z);
     }
   }
   return out;

@@ -18,11 +18,11 @@ class Parameters {
     std::string name;          // "encoder.conv1.weight"
     Shape shape;
     std::uint64_t offset = 0;  // in floats, into the flat buffers
-    bool weight = true;        // initialised randomly (weights) or to zero (biases)
+    std::uint32_t fan_in = 0;  // inputs feeding one output, for initialisation; 0: a bias
   };
 
   // Adds a parameter; all adds come before allocate().
-  void add(std::string name, Shape shape, bool weight);
+  void add(std::string name, Shape shape, std::uint32_t fan_in);
   // Creates the four flat buffers (values, grads, m, v); m and v start at zero.
   void allocate(rt::Context& context);
 
@@ -40,10 +40,13 @@ class Parameters {
   TensorView all_m() const { return flat(m_); }
   TensorView all_v() const { return flat(v_); }
 
-  // The initial values of every parameter, laid out as the flat buffer: weights from a
-  // normal distribution of std 0.02 truncated at 2 std (the TensorFlow PTN's
-  // initialiser), biases zero. Deterministic for a seed on every platform.
-  std::vector<float> initial_values(std::uint64_t seed) const;
+  // How weights start (biases start at zero): a normal distribution truncated at 2 std,
+  // of std 0.02 (Tf, the TensorFlow PTN's) or sqrt(2 / fan_in) (He, which keeps the
+  // signal's scale through ReLU layers; see docs/training.md for what each did).
+  enum class Init { Tf, He };
+  // The initial values of every parameter, laid out as the flat buffer. Deterministic
+  // for a seed on every platform.
+  std::vector<float> initial_values(std::uint64_t seed, Init init = Init::Tf) const;
 
  private:
   TensorView view(const Tensor& t, const Entry& e) const;

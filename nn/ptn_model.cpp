@@ -25,28 +25,28 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
   const std::uint32_t B = config.batch, f = config.f_dim;
   const Conv2dParams enc{{2, 2}, {2, 2}, Activation::Relu};
   // Encoder: 64 -> 32 -> 16 -> 8, then three fully connected layers.
-  add_layer({Layer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, enc, {}}, {f, 3, 5, 5});
+  add_layer({Layer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, enc, {}}, {f, 3, 5, 5}, 3 * 25);
   add_layer({Layer::Conv2d, "encoder.conv2", {B, f, 32, 32}, {B, 2 * f, 16, 16}, Activation::Relu, enc, {}},
-            {2 * f, f, 5, 5});
+            {2 * f, f, 5, 5}, f * 25);
   add_layer({Layer::Conv2d, "encoder.conv3", {B, 2 * f, 16, 16}, {B, 4 * f, 8, 8}, Activation::Relu, enc, {}},
-            {4 * f, 2 * f, 5, 5});
+            {4 * f, 2 * f, 5, 5}, 2 * f * 25);
   const std::uint32_t flat = 4 * f * 64, fc = config.fc_dim(), z = config.z_dim();
-  add_layer({Layer::Linear, "encoder.fc1", {B, flat}, {B, fc}, Activation::Relu, {}, {}}, {fc, flat});
-  add_layer({Layer::Linear, "encoder.fc2", {B, fc}, {B, fc}, Activation::Relu, {}, {}}, {fc, fc});
-  add_layer({Layer::Linear, "encoder.identity", {B, fc}, {B, z}, Activation::Relu, {}, {}}, {z, fc});
+  add_layer({Layer::Linear, "encoder.fc1", {B, flat}, {B, fc}, Activation::Relu, {}, {}}, {fc, flat}, flat);
+  add_layer({Layer::Linear, "encoder.fc2", {B, fc}, {B, fc}, Activation::Relu, {}, {}}, {fc, fc}, fc);
+  add_layer({Layer::Linear, "encoder.identity", {B, fc}, {B, z}, Activation::Relu, {}, {}}, {z, fc}, fc);
   // Decoder: fc to 8f x 3^3, then transposed convolutions 3 -> 6 -> 15 -> 32.
   const std::uint32_t c0 = 8 * f, c1 = 4 * f, c2 = 3 * f / 2;
-  add_layer({Layer::Linear, "decoder.fc", {B, z}, {B, c0 * 27}, Activation::Relu, {}, {}}, {c0 * 27, z});
+  add_layer({Layer::Linear, "decoder.fc", {B, z}, {B, c0 * 27}, Activation::Relu, {}, {}}, {c0 * 27, z}, z);
   ConvTranspose3dParams d1{{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, Activation::Relu};
   ConvTranspose3dParams d2{{2, 2, 2}, {0, 0, 0}, {0, 0, 0}, Activation::Relu};
   ConvTranspose3dParams d3{{2, 2, 2}, {1, 1, 1}, {0, 0, 0}, Activation::Sigmoid};
   add_layer({Layer::ConvTranspose3d, "decoder.deconv1", {B, c0, 3, 3, 3}, {B, c1, 6, 6, 6}, Activation::Relu, {}, d1},
-            {c0, c1, 4, 4, 4});
+            {c0, c1, 4, 4, 4}, c0 * 64);
   add_layer({Layer::ConvTranspose3d, "decoder.deconv2", {B, c1, 6, 6, 6}, {B, c2, 15, 15, 15}, Activation::Relu, {}, d2},
-            {c1, c2, 5, 5, 5});
+            {c1, c2, 5, 5, 5}, c1 * 125 / 8);
   add_layer({Layer::ConvTranspose3d, "decoder.deconv3", {B, c2, 15, 15, 15}, {B, 1, 32, 32, 32}, Activation::Sigmoid, {},
              d3},
-            {c2, 1, 6, 6, 6});
+            {c2, 1, 6, 6, 6}, c2 * 216 / 8);
   params_.allocate(context);
   context.upload(params_.all_values().view, params_.initial_values(1));
 
@@ -57,9 +57,11 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
   }
 }
 
-void PtnModel::add_layer(Layer layer, Shape weight) {
-  params_.add(layer.name + ".weight", std::move(weight), true);
-  params_.add(layer.name + ".bias", {layer.out_shape[1]}, false);  // one per output channel or unit
+// fan_in: the inputs feeding one output; for a transposed convolution, in_channels x
+// taps / stride^3 on average.
+void PtnModel::add_layer(Layer layer, Shape weight, std::uint32_t fan_in) {
+  params_.add(layer.name + ".weight", std::move(weight), fan_in);
+  params_.add(layer.name + ".bias", {layer.out_shape[1]}, 0);  // one per output channel or unit
   layers_.push_back(std::move(layer));
 }
 

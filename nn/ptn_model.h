@@ -77,7 +77,7 @@ class PtnModel {
     Conv2dParams conv;
     ConvTranspose3dParams deconv;
   };
-  void add_layer(Layer layer, Shape weight);
+  void add_layer(Layer layer, Shape weight, std::uint32_t fan_in);
   TensorView in_view(std::size_t i) const;
   bool needs_input_grad(std::size_t i, bool train_encoder) const;
   TensorView in_grad_view(std::size_t i) const;

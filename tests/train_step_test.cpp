@@ -36,7 +36,7 @@ std::vector<float> spread_parameters(const Parameters& p, std::uint32_t seed) {
     const double fan_in = double(nn::numel(e.shape)) / e.shape[0];
     const auto r = random_floats(nn::numel(e.shape), seed++, -1.0f, 1.0f);
     for (std::size_t i = 0; i < r.size(); ++i)
-      v[e.offset + i] = static_cast<float>(r[i] * (e.weight ? 1.7 / std::sqrt(fan_in) : 0.1));
+      v[e.offset + i] = static_cast<float>(r[i] * (e.fan_in ? 1.7 / std::sqrt(fan_in) : 0.1));
   }
   return v;
 }

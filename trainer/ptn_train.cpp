@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--lambda-vol", o.lambda_vol, "volume loss weight (overrides --loss)");
   app.add_option("--silhouettes", o.silhouettes, "rendered (masks) or projected (ground-truth volumes)")->capture_default_str();
   app.add_option("--views", o.views, "supervising views: all, narrow, sparse or a list such as 0,3,6")->capture_default_str();
+  app.add_option("--init", o.init, "weight initialisation: tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))")->capture_default_str();
   app.add_flag("--freeze-encoder", freeze, "train the decoder only (the encoder as initialised or loaded)");
   app.add_option("--f-dim", o.f_dim, "model width")->capture_default_str();
   app.add_option("--batch", o.batch, "objects per step")->capture_default_str();

@@ -46,6 +46,7 @@ std::vector<std::uint32_t> TrainOptions::view_indices(std::uint32_t stored, doub
 
 void TrainOptions::validate() const {
   if (loss != "proj" && loss != "comb" && loss != "vol") throw std::invalid_argument("--loss must be proj, comb or vol");
+  if (init != "he" && init != "tf") throw std::invalid_argument("--init must be he or tf");
   if (silhouettes != "rendered" && silhouettes != "projected")
     throw std::invalid_argument("--silhouettes must be rendered or projected");
   const auto [p, v] = lambdas();
@@ -60,7 +61,7 @@ void TrainOptions::validate() const {
 nlohmann::json TrainOptions::to_json() const {
   return {{"data", data.string()}, {"f_dim", f_dim}, {"batch", batch}, {"loss", loss},
           {"lambda_proj", lambda_proj}, {"lambda_vol", lambda_vol}, {"silhouettes", silhouettes},
-          {"views", views}, {"train_encoder", train_encoder}, {"lr", lr}, {"weight_decay", weight_decay},
+          {"views", views}, {"train_encoder", train_encoder}, {"init", init}, {"lr", lr}, {"weight_decay", weight_decay},
           {"decoupled_decay", decoupled_decay}, {"depth_samples", depth_samples}, {"steps", steps},
           {"seed", seed}, {"minutes", minutes}, {"eval_every", eval_every},
           {"checkpoint_every", checkpoint_every}, {"log_every", log_every}, {"eval_objects", eval_objects}};
@@ -77,6 +78,7 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j) {
   j.at("silhouettes").get_to(o.silhouettes);
   j.at("views").get_to(o.views);
   j.at("train_encoder").get_to(o.train_encoder);
+  j.at("init").get_to(o.init);
   j.at("lr").get_to(o.lr);
   j.at("weight_decay").get_to(o.weight_decay);
   j.at("decoupled_decay").get_to(o.decoupled_decay);

@@ -20,6 +20,7 @@ struct TrainOptions {
   std::string silhouettes = "rendered";    // rendered masks, or "projected" ground truth
   std::string views = "all";               // all, narrow (0..105 degrees), sparse (every 45), or "0,3,6"
   bool train_encoder = true;
+  std::string init = "tf";                 // tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))
   float lr = 1e-4f, weight_decay = 1e-3f;
   bool decoupled_decay = false;            // AdamW instead of the original's L2
   std::uint32_t depth_samples = 64;        // projector D' (docs/data.md)

@@ -129,7 +129,9 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   tc.decay = o.decoupled_decay ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2;
   nn::TrainStep step(ctx, model, tc);
   if (resume) load_model(ctx, model, resumed, true);
-  else ctx.upload(model.parameters().all_values().view, model.parameters().initial_values(o.seed));
+  else
+    ctx.upload(model.parameters().all_values().view,
+               model.parameters().initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He));
 
   // The original's targets: the ground-truth volume projected by the same projector.
   rt::Graph project_truth(ctx);
