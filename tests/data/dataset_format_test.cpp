@@ -15,6 +15,7 @@
 #include "trainer/data/dataset/crc32c.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/writer.h"
+#include "error_of.h"
 #include "temp_dir.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
@@ -97,17 +98,6 @@ void expect_record_equal(const RecordView& v, const DatasetRecord& r, const Data
   const Volume vol = unpack_volume(v);
   EXPECT_EQ(vol.size, r.volume.size);
   EXPECT_EQ(vol.voxels, r.volume.voxels);
-}
-
-// Runs f and returns the DataError's message, or "" if nothing was thrown.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(DatasetCrc32c, MatchesTheStandardCheckValues) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "trainer/data/dataset/shapenet.h"
+#include "error_of.h"
 #include "temp_dir.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
@@ -21,16 +22,6 @@ namespace fs = std::filesystem;
 void touch(const fs::path& p, const std::string& text = "v 0 0 0\n") {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
-}
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // <root>/03001627: a1 (v2), b2 (v1), c3 (no mesh); 02691156: p1 (v2); 04379243: t1 (v1);

@@ -10,6 +10,7 @@
 
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/writer.h"
+#include "error_of.h"
 #include "temp_dir.h"
 #include "trainer/data/error.h"
 
@@ -48,16 +49,6 @@ DatasetRecord record(const std::string& id, std::uint8_t fill) {
   r.volume = Volume(4);
   r.volume.at(1, 2, 3) = 1;
   return r;
-}
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(DatasetWriter, UnfinishedWriterRemovesItsTempFileAndKeepsTheOldFile) {
