@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "nn/rng.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
@@ -11,21 +12,8 @@ namespace {
 // Vulkan allows, so that any device can bind each parameter on its own.
 constexpr std::uint64_t kAlignFloats = 64;
 
-// SplitMix64, as in the data pipeline: std distributions differ between libraries.
-std::uint64_t splitmix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-double uniform01(std::uint64_t& s) { return (static_cast<double>(splitmix(s) >> 11) + 0.5) * 0x1.0p-53; }
-
-// FNV-1a: a parameter's stream depends on its name only (std::hash differs between libraries).
-std::uint64_t name_hash(const std::string& name) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
+// Uniform in (0, 1): never 0, as Box-Muller takes its logarithm.
+double uniform01(Rng& r) { return (static_cast<double>(r.next() >> 11) + 0.5) * 0x1.0p-53; }
 
 }  // namespace
 
@@ -70,7 +58,7 @@ std::vector<float> Parameters::initial_values(std::uint64_t seed, Init init) con
   for (const Entry& e : entries_) {
     if (e.fan_in == 0) continue;  // biases start at zero
     const double std_dev = init == Init::Tf ? 0.02 : std::sqrt(2.0 / e.fan_in);
-    std::uint64_t state = seed ^ name_hash(e.name);
+    Rng state(seed ^ fnv1a64(e.name));  // a parameter's stream depends on its name only
     for (std::uint64_t i = 0; i < numel(e.shape); ++i) {
       double z;
       do {  // Box-Muller, redrawn outside 2 std, as tf.truncated_normal does

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "nn/iou.h"
 #include "trainer/infer/error.h"
 
 namespace ptn::infer {
@@ -11,13 +12,10 @@ double voxel_iou(std::span<const float> pred, std::span<const float> truth, floa
   if (pred.size() != truth.size())
     throw InferError("voxel_iou: prediction has " + std::to_string(pred.size()) + " voxels, truth " +
                      std::to_string(truth.size()));
-  std::uint64_t inter = 0, uni = 0;  // integer counts: exact, whatever the order
-  for (std::size_t i = 0; i < pred.size(); ++i) {
-    const bool p = pred[i] > threshold, t = truth[i] > 0.5f;
-    inter += p && t;
-    uni += p || t;
-  }
-  return uni == 0 ? 1.0 : static_cast<double>(inter) / static_cast<double>(uni);
+  double iou = 0;
+  std::uint32_t counts[2];
+  nn::iou_reference(pred, truth, 1, threshold, {&iou, 1}, counts);  // the device kernel's own rule
+  return iou;
 }
 
 }  // namespace ptn::infer

@@ -9,6 +9,7 @@
 #include <future>
 #include <stdexcept>
 
+#include "nn/iou.h"
 #include "nn/perspective_projection.h"
 #include "nn/train_step.h"
 #include "trainer/checkpoint/file.h"
@@ -69,15 +70,10 @@ double evaluate(rt::Context& ctx, const nn::PtnModel& model, rt::Graph& forward,
     ctx.upload(model.input().buffer(), images);
     forward.run();
     const std::vector<float> pred = ctx.download<float>(model.volume().buffer());
-    for (std::uint32_t b = 0; b < B && first + b < n; ++b) {
-      std::size_t both = 0, any = 0;
-      for (std::size_t i = b * voxels; i < (b + 1) * voxels; ++i) {
-        const bool p = pred[i] > 0.5f, t = truth[i] > 0.5f;
-        both += p && t;
-        any += p || t;
-      }
-      sum += any ? double(both) / double(any) : 1.0;
-    }
+    std::vector<double> iou(B);
+    std::vector<std::uint32_t> counts(2 * B);
+    nn::iou_reference(pred, truth, B, 0.5f, iou, counts);
+    for (std::uint32_t b = 0; b < B && first + b < n; ++b) sum += iou[b];
   }
   return n ? sum / n : NAN;
 }

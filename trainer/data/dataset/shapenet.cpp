@@ -163,15 +163,6 @@ const char* split_name(Split split) {
   return "train";
 }
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 Split hash_split(std::string_view model_id, double test_share, double val_share) {
   // Reducing modulo 10000 uses every bit of the hash; its top bits alone barely
   // change between ids that differ only in their last characters.

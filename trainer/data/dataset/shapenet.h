@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "trainer/data/rng.h"  // fnv1a64, for the hash split
+
 namespace ptn::data {
 
 enum class Split : std::uint8_t { Train, Val, Test };
@@ -64,8 +66,6 @@ ShapeNetScan scan_shapenet(const std::filesystem::path& root, const ShapeNetOpti
 // Model id = file stem, made unique; category = the mesh's parent folder name.
 std::vector<ModelEntry> scan_mesh_inputs(const std::filesystem::path& path, const SplitOptions& split = {});
 
-// 64-bit FNV-1a of the bytes.
-std::uint64_t fnv1a64(std::string_view bytes);
 
 // The split of a model id: bucket = fnv1a64(id) % 10000; test below test_share * 10000,
 // then val below (test_share + val_share) * 10000, else train.
