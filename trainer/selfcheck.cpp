@@ -13,6 +13,7 @@
 #include "runtime/error.h"
 #include "runtime/graph.h"
 #include "trainer/cli.h"
+#include "trainer/cli.h"
 
 namespace {
 
@@ -100,20 +101,10 @@ int main(int argc, char** argv) {
   app.add_option("--limits", limits, "lower device limits, e.g. workgroup_count=65535,storage_buffer_range=64M");
   app.add_option("--size", n, "number of elements")->check(CLI::Range(1u, 1u << 28));
   app.add_option("--replays", replays, "times the graph is submitted")->check(CLI::Range(1, 100000));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "error: %s (see --help)\n", e.what());
-    return 1;
-  }
-  try {
+  if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
+  return ptn::run_reporting_errors([&] {
     if (list) return list_devices(options.validation);
     options.limits = ptn::rt::LimitOverrides::parse(limits);
     return check ? check_kernels(options) : self_check(options, n, replays);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }
