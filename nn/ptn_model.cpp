@@ -23,7 +23,7 @@ void ModelConfig::validate() const {
 PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(config) {
   config.validate();
   const std::uint32_t B = config.batch, f = config.f_dim;
-  const Conv2dParams enc{{2, 2}, {2, 2}, Activation::Relu};
+  const Conv2dParams enc{{2, 2}, {2, 2}};
   // Encoder: 64 -> 32 -> 16 -> 8, then three fully connected layers.
   add_layer({Layer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, enc, {}}, {f, 3, 5, 5}, 3 * 25);
   add_layer({Layer::Conv2d, "encoder.conv2", {B, f, 32, 32}, {B, 2 * f, 16, 16}, Activation::Relu, enc, {}},
@@ -37,9 +37,9 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
   // Decoder: fc to 8f x 3^3, then transposed convolutions 3 -> 6 -> 15 -> 32.
   const std::uint32_t c0 = 8 * f, c1 = 4 * f, c2 = 3 * f / 2;
   add_layer({Layer::Linear, "decoder.fc", {B, z}, {B, c0 * 27}, Activation::Relu, {}, {}}, {c0 * 27, z}, z);
-  ConvTranspose3dParams d1{{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, Activation::Relu};
-  ConvTranspose3dParams d2{{2, 2, 2}, {0, 0, 0}, {0, 0, 0}, Activation::Relu};
-  ConvTranspose3dParams d3{{2, 2, 2}, {1, 1, 1}, {0, 0, 0}, Activation::Sigmoid};
+  const ConvTranspose3dParams d1{{1, 1, 1}, {0, 0, 0}, {0, 0, 0}};
+  const ConvTranspose3dParams d2{{2, 2, 2}, {0, 0, 0}, {0, 0, 0}};
+  const ConvTranspose3dParams d3{{2, 2, 2}, {1, 1, 1}, {0, 0, 0}};
   add_layer({Layer::ConvTranspose3d, "decoder.deconv1", {B, c0, 3, 3, 3}, {B, c1, 6, 6, 6}, Activation::Relu, {}, d1},
             {c0, c1, 4, 4, 4}, c0 * 64);
   add_layer({Layer::ConvTranspose3d, "decoder.deconv2", {B, c1, 6, 6, 6}, {B, c2, 15, 15, 15}, Activation::Relu, {}, d2},
@@ -60,6 +60,8 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
 // fan_in: the inputs feeding one output; for a transposed convolution, in_channels x
 // taps / stride^3 on average.
 void PtnModel::add_layer(Layer layer, Shape weight, std::uint32_t fan_in) {
+  // One activation per layer: the forward kernels fuse it, the backward undoes it.
+  layer.conv.activation = layer.deconv.activation = layer.activation;
   params_.add(layer.name + ".weight", std::move(weight), fan_in);
   params_.add(layer.name + ".bias", {layer.out_shape[1]}, 0);  // one per output channel or unit
   layers_.push_back(std::move(layer));
