@@ -29,3 +29,11 @@ if(PTN_KERNEL_BENCHES)
                          FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 600)
   endif()
 endif()
+
+# The whole training step at the paper's size (docs/benchmarks.md, "Training step").
+add_executable(ptn-bench-step step_bench.cpp)
+target_link_libraries(ptn-bench-step PRIVATE ptn_nn CLI11::CLI11 ptn_warnings)
+if(PTN_BUILD_TESTS)
+  add_test(NAME bench_step_smoke COMMAND ptn-bench-step --f-dim 2 --views 2 --steps 1)
+  set_tests_properties(bench_step_smoke PROPERTIES PASS_REGULAR_EXPRESSION "encoder trained: step")
+endif()

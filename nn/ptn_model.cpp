@@ -59,6 +59,12 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
 
 // fan_in: the inputs feeding one output; for a transposed convolution, in_channels x
 // taps / stride^3 on average.
+std::vector<float> PtnModel::initial_values(std::uint64_t seed, Parameters::Init init, float output_bias) const {
+  std::vector<float> v = params_.initial_values(seed, init);
+  v[params_.entry("decoder.deconv3.bias").offset] = output_bias;
+  return v;
+}
+
 void PtnModel::add_layer(Layer layer, Shape weight, std::uint32_t fan_in) {
   // One activation per layer: the forward kernels fuse it, the backward undoes it.
   layer.conv.activation = layer.deconv.activation = layer.activation;

@@ -38,6 +38,9 @@ class PtnModel {
 
   const ModelConfig& config() const { return config_; }
   Parameters& parameters() { return params_; }
+  // Parameters::initial_values with the output layer's bias (decoder.deconv3.bias, a
+  // logit) set to `output_bias`: a negative one starts from a mostly empty volume.
+  std::vector<float> initial_values(std::uint64_t seed, Parameters::Init init, float output_bias = 0.0f) const;
   const Parameters& parameters() const { return params_; }
   // The first decoder parameter's offset in the flat buffers: the encoder lies before it.
   std::uint64_t decoder_offset() const { return params_.entry("decoder.fc.weight").offset; }

@@ -2,6 +2,7 @@
 
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
+#include "nn/reduce_sum.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
@@ -39,9 +40,10 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
   argmax_ = context.buffer(numel(silhouettes_.shape()) * sizeof(std::uint32_t), rt::MemoryKind::Device, "argmax");
   scratch_ = context.buffer(perspective_projection_backward_scratch_bytes(model.volume().shape()),
                             rt::MemoryKind::Device, "projection scratch");
-  // The two loss values 256 bytes apart: any device can bind each on its own.
-  losses_ = context.buffer(2 * kLossStride, rt::MemoryKind::Device, "losses");
-  context.upload(losses_, std::vector<float>(2 * kLossStride / sizeof(float), 0.0f));
+  // The two loss values and the parameter sum 256 bytes apart: any device can bind each
+  // on its own.
+  losses_ = context.buffer(3 * kLossStride, rt::MemoryKind::Device, "losses");
+  context.upload(losses_, std::vector<float>(3 * kLossStride / sizeof(float), 0.0f));
   hyper_ = context.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "adam hyperparameters");
   if (config.lambda_proj == 0 && config.lambda_vol == 0) throw rt::Error("both loss weights are zero");
 
@@ -71,13 +73,19 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
     auto part = [&](const TensorView& t) { return TensorView{t.view.buffer->view(t.view.offset + at, bytes), shape}; };
     adam(graph_, part(p.all_values()), part(p.all_grads()), part(p.all_m()), part(p.all_v()), hyper_, config.decay);
   }
+  // A cheap check for NaN and Inf in the weights: one sum over all of them.
+  const auto count = static_cast<std::uint32_t>(model.parameters().size());
+  reduce_sum(graph_, model.parameters().all_values().view, count,
+             graph_.scratch(reduce_sum_scratch_bytes(context, count), "parameter sum scratch"),
+             losses_.view(2 * kLossStride, sizeof(float)));
 }
 
 StepLosses TrainStep::run(std::uint32_t step) {
   if (config_.update) adam_write_step(context_, hyper_, config_.adam, step);
   graph_.run();
   const std::vector<float> l = context_.download<float>(losses_);
-  return {l[0], l[kLossStride / sizeof(float)]};
+  constexpr std::size_t stride = kLossStride / sizeof(float);
+  return {l[0], l[stride], l[2 * stride]};
 }
 
 }  // namespace ptn::nn

@@ -21,7 +21,7 @@ echo "== 2. training PTN-Proj for $minutes minutes (ptn-train, log in $out/run)"
 if ls "$out/run"/step-*.safetensors >/dev/null 2>&1; then
   "$bin/ptn-train" --resume "$out/run" --minutes "$minutes" "$@"
 else
-  "$bin/ptn-train" --data "$out/data" --config small --loss proj --lr 1e-3 --steps 100000 \
+  "$bin/ptn-train" --data "$out/data" --config small --loss proj --steps 100000 \
     --minutes "$minutes" --eval-every 100 --eval-objects 40 --out "$out/run" "$@"
 fi
 checkpoint=$(ls "$out/run"/step-*.safetensors | sort | tail -n 1)

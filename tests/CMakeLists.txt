@@ -73,9 +73,18 @@ add_subdirectory(infer)
 # ptn-train end to end: interrupted and resumed runs agree bit for bit; one-line errors.
 add_test(NAME ptn_train_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_cli.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
 set_tests_properties(ptn_train_resume PROPERTIES TIMEOUT 600)
+add_test(NAME ptn_train_learns COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_learns.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
 add_test(NAME ptn_train_error_no_data COMMAND ${expect} "/nonexistent/train.ptnd"
   $<TARGET_FILE:ptn-train> --data /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
 add_test(NAME ptn_train_error_nothing_to_resume COMMAND ${expect} "no readable checkpoint to resume"
   $<TARGET_FILE:ptn-train> --resume ${CMAKE_CURRENT_SOURCE_DIR}/fake_loader)
 add_test(NAME ptn_train_error_bad_loss COMMAND ${expect} "--loss must be proj, comb or vol"
   $<TARGET_FILE:ptn-train> --data /nonexistent --loss both --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
+
+# Reliability end to end: every program's bad-input errors, and ptn-train killed and resumed.
+add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
+  $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn-eval> $<TARGET_FILE:ptn-predict>)
+set_tests_properties(bad_input PROPERTIES TIMEOUT 300)
+add_test(NAME kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh
+  $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn_check_run>)
+set_tests_properties(kill_resume PROPERTIES TIMEOUT 400)

@@ -35,12 +35,29 @@ grep -q "f_dim 2, .*batch 3 x" "$dir/out" || { echo "config file not applied: $(
 if "$train" $tiny --steps 2 --out "$dir/a" 2>"$dir/err"; then echo "overwrote a run"; exit 1; fi
 grep -q "already holds checkpoints; use --resume" "$dir/err" || { echo "unexpected error: $(cat "$dir/err")"; exit 1; }
 
-# Bad input: a dataset the model cannot take, a run whose only checkpoint is truncated.
+# Bad input: a dataset the model cannot take, a corrupt record, a run whose only
+# checkpoint is truncated, weights that overflow.
 "$data" synth --categories chair --count 2 --views 2 --image-size 32 --test-share 0 --out "$dir/d32" >/dev/null 2>&1
 if "$train" --data "$dir/d32" --f-dim 2 --batch 2 --steps 1 --out "$dir/g" 2>"$dir/err"; then echo "trained on 32x32 images"; exit 1; fi
 grep -q "error: .*image" "$dir/err" || { echo "unexpected error for 32x32 images: $(cat "$dir/err")"; exit 1; }
+# A corrupt record (one byte in the middle of the records changed) stops the run at start.
+mkdir -p "$dir/dc"
+cp "$dir/d/train.ptnd" "$dir/dc/train.ptnd"
+printf '\001' | dd of="$dir/dc/train.ptnd" bs=1 seek=$(($(wc -c <"$dir/d/train.ptnd") / 2)) conv=notrunc 2>/dev/null
+if "$train" --data "$dir/dc" --f-dim 2 --batch 2 --steps 1 --out "$dir/h" 2>"$dir/err"; then echo "trained on a corrupt record"; exit 1; fi
+grep -q "error: .*checksum mismatch (corrupt record)" "$dir/err" || { echo "unexpected error for a corrupt record: $(cat "$dir/err")"; exit 1; }
 mkdir -p "$dir/t"
 head -c 1000 "$dir/a/step-00000002.safetensors" >"$dir/t/step-00000002.safetensors"
 if "$train" --resume "$dir/t" 2>"$dir/err"; then echo "resumed from a truncated checkpoint"; exit 1; fi
 grep -q "no readable checkpoint" "$dir/err" || { echo "unexpected error for a truncated checkpoint: $(cat "$dir/err")"; exit 1; }
+# Weights that overflow (lr 1e30: step 1 moves them by 1e30, step 2 overflows) stop the run
+# with a message naming the step; the step-1 checkpoint stays, and nothing after it appears.
+if "$train" --data "$dir/d" --f-dim 2 --batch 2 --steps 5 --lr 1e30 --checkpoint-every 1 --out "$dir/n" >/dev/null 2>"$dir/err"; then echo "trained past overflowing weights"; exit 1; fi
+grep -q "error: .* at step 2; stopping: the last checkpoint, .*step-00000001.safetensors, is kept" "$dir/err" ||
+  { echo "unexpected error for overflowing weights: $(cat "$dir/err")"; exit 1; }
+[ "$(ls "$dir/n" | grep -c safetensors)" -eq 1 ] || { echo "checkpoints after the overflow: $(ls "$dir/n")"; exit 1; }
+# It resumes (and, with the run's lr, overflows again at step 2).
+"$train" --resume "$dir/n" >"$dir/out" 2>&1 || true
+grep -q "resuming .* from step 1" "$dir/out" && grep -q "at step 2; stopping" "$dir/out" ||
+  { echo "the kept checkpoint does not resume: $(cat "$dir/out")"; exit 1; }
 echo ok

@@ -38,8 +38,14 @@ TEST(TrainOptions, PresetsValidationAndJson) {
   TrainOptions o;
   EXPECT_TRUE(apply_preset("small", o));
   EXPECT_EQ(o.f_dim, 16u);
-  EXPECT_TRUE(apply_preset("paper", o));
+  EXPECT_EQ(o.init, "he");
+  EXPECT_EQ(o.output_bias, -3.0f);
+  EXPECT_TRUE(apply_preset("paper", o));  // the original's recipe, whatever came before
   EXPECT_EQ(o.f_dim, 64u);
+  EXPECT_EQ(o.init, "tf");
+  EXPECT_EQ(o.output_bias, 0.0f);
+  EXPECT_EQ(o.lr, 1e-4f);
+  EXPECT_EQ(o.weight_decay, 1e-3f);
   EXPECT_FALSE(apply_preset("huge", o));
   o.validate();
   o.loss = "both";

@@ -1,8 +1,10 @@
 // The whole PTN training step on a tiny model: its gradient against the CPU reference
-// in double and that against central finite differences (every parameter tensor), a
-// frozen encoder that stays put, and bit-identical results run after run.
+// in double and that against central finite differences (every parameter tensor), whole
+// steps with Adam against the same steps on the CPU, a frozen encoder that stays put,
+// bit-identical results run after run, and the parameter sum that finds NaN and Inf.
 #include <cmath>
 
+#include "nn/adam.h"
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
 #include "nn/train_step.h"
@@ -134,6 +136,47 @@ TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
   }
 }
 
+// Two whole steps (gradient and Adam) on the device against the same two steps on the
+// CPU in double, from the same weights and batches: losses and updated weights agree.
+TEST_F(TrainStepTest, StepsMatchTheCpuStep) {
+  nn::PtnModel model(ctx(), tiny());
+  nn::TrainConfig config = comb(true);
+  config.adam.lr = 1e-3f;
+  nn::TrainStep step(ctx(), model, config);
+  const Parameters& p = model.parameters();
+  const std::vector<float> theta = spread_parameters(p, 300);
+  ctx().upload(p.all_values().view, theta);
+  std::vector<double> values(theta.begin(), theta.end());
+  std::vector<double> m(theta.size()), v(theta.size());
+  for (std::uint32_t s = 1; s <= 2; ++s) {
+    fill_batch(step, 40 + s);
+    const nn::StepLosses device_loss = step.run(s);
+    const auto input_f = ctx().download<float>(step.images().buffer());
+    const std::vector<double> input(input_f.begin(), input_f.end());
+    const auto outs = model.forward_reference(values, input);
+    const HostLoss l = host_loss(config, outs.back(), masks_, volumes_, step.views());
+    const auto grad = model.backward_reference(values, input, outs, l.dvolume, true);
+    nn::adam_reference(config.adam, config.decay, s, grad, values, m, v);
+    EXPECT_NEAR(device_loss.total(), l.loss, 1e-4 * l.loss) << "step " << s;
+
+    // Adam's first steps move each weight by about lr whatever its gradient's size, so
+    // a gradient within fp32 rounding of zero may move either way: compare the updates
+    // (new - initial weights) over each tensor, in relative L2 (measured: 2e-6 after the
+    // first step, at most 1e-3 after the second, in encoder.fc1.weight).
+    const std::vector<float> got = ctx().download<float>(p.all_values().view);
+    for (const auto& e : p.entries()) {
+      const std::size_t n = nn::numel(e.shape);
+      std::vector<float> got_update(n);
+      std::vector<double> want_update(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        got_update[i] = got[e.offset + i] - theta[e.offset + i];
+        want_update[i] = values[e.offset + i] - theta[e.offset + i];
+      }
+      EXPECT_LT(nn::relative_l2_error(got_update, want_update), 5e-3) << e.name << " after step " << s;
+    }
+  }
+}
+
 TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
   auto train = [&](bool train_encoder) {
     nn::PtnModel model(ctx(), tiny());
@@ -162,6 +205,22 @@ TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
   EXPECT_TRUE(std::equal(start.begin(), start.begin() + d, frozen.begin())) << "the frozen encoder changed";
   EXPECT_FALSE(std::equal(start.begin() + d, start.end(), frozen.begin() + d)) << "the decoder did not train";
   EXPECT_FALSE(std::equal(start.begin(), start.begin() + d, a.begin())) << "the trained encoder did not change";
+}
+
+// A weight turned NaN or Inf shows in the step's parameter sum.
+TEST_F(TrainStepTest, ParameterSumFindsNanAndInf) {
+  nn::PtnModel model(ctx(), tiny());
+  nn::TrainStep step(ctx(), model, comb(true));
+  fill_batch(step, 60);
+  const Parameters& p = model.parameters();
+  std::vector<float> theta = spread_parameters(p, 61);
+  ctx().upload(p.all_values().view, theta);
+  EXPECT_TRUE(std::isfinite(step.run(1).parameter_sum));
+  for (const float bad : {NAN, INFINITY}) {
+    theta[p.entry("encoder.conv1.weight").offset] = bad;
+    ctx().upload(p.all_values().view, theta);
+    EXPECT_FALSE(std::isfinite(step.run(2).parameter_sum)) << bad;
+  }
 }
 
 }  // namespace

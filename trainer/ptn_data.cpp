@@ -187,8 +187,9 @@ int run_synth(const CommonOptions& o, std::vector<std::string> categories, std::
 std::vector<fs::path> split_files(const fs::path& dataset) {
   std::vector<fs::path> files;
   std::error_code ec;
-  if (fs::is_regular_file(dataset, ec)) return {dataset};
-  if (!fs::is_directory(dataset, ec)) throw DataError(dataset.string() + ": no such dataset (a directory or a .ptnd file)");
+  const fs::file_status status = fs::status(dataset, ec);
+  if (fs::exists(status) && !fs::is_directory(status)) return {dataset};  // the reader says what is wrong with it
+  if (!fs::is_directory(status)) throw DataError(dataset.string() + ": no such dataset (a directory or a .ptnd file)");
   for (Split s : {Split::Train, Split::Val, Split::Test}) {
     const fs::path p = dataset / (std::string(split_name(s)) + ".ptnd");
     if (fs::exists(p, ec)) files.push_back(p);

@@ -15,6 +15,7 @@
 #include "trainer/infer/identity.h"
 #include "trainer/infer/iou.h"
 #include "trainer/infer/nearest.h"
+#include "trainer/infer/outputs.h"
 #include "trainer/infer/predictor.h"
 #include "trainer/infer/report.h"
 #include "trainer/infer/tally.h"
@@ -68,7 +69,11 @@ int run_eval(const EvalOptions& o) {
 
   std::error_code ec;
   fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out, ec)) throw InferError(o.out.string() + ": cannot create the output directory");
+  if (ec || !fs::is_directory(o.out, ec))
+    throw InferError(o.out.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+  const fs::path json_path = o.out / "eval.json", csv_path = o.out / "iou_per_view.csv",
+                 png_path = o.out / "iou_per_view.png";
+  infer::check_writable({json_path, csv_path, png_path});
 
   rt::Context context(o.context);
   infer::Predictor predictor(context, checkpoint, o.checkpoint.string(), o.batch);
@@ -135,10 +140,10 @@ int run_eval(const EvalOptions& o) {
   info.objects = objects;
   info.inputs = inputs.size();
   info.nn_candidates = candidates.size();
-  infer::write_text(o.out / "iou_per_view.csv", infer::view_csv(tally, view_angles));
-  data::write_png(o.out / "iou_per_view.png", infer::view_plot(tally, view_angles));
-  infer::write_text(o.out / "eval.json", infer::eval_json(tally, view_angles, info));
-  std::printf("wrote %s, iou_per_view.csv and iou_per_view.png\n", (o.out / "eval.json").string().c_str());
+  infer::write_text(csv_path, infer::view_csv(tally, view_angles));
+  data::write_png(png_path, infer::view_plot(tally, view_angles));
+  infer::write_text(json_path, infer::eval_json(tally, view_angles, info));
+  std::printf("wrote %s, iou_per_view.csv and iou_per_view.png\n", json_path.string().c_str());
   return 0;
 }
 

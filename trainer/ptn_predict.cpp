@@ -18,6 +18,7 @@
 #include "trainer/infer/error.h"
 #include "trainer/infer/figure.h"
 #include "trainer/infer/input.h"
+#include "trainer/infer/outputs.h"
 #include "trainer/infer/predictor.h"
 #include "trainer/run/batch.h"
 #include "trainer/cli.h"
@@ -68,6 +69,9 @@ int run_predict(const PredictOptions& o) {
   const data::Image input =
       o.image.empty() ? dataset_image(o) : infer::model_input_image(data::read_image(o.image));
   const ckpt::Checkpoint checkpoint = infer::read_model_checkpoint(o.checkpoint);
+  const fs::path npy = with_suffix(o.out, ".npy"), binvox = with_suffix(o.out, ".binvox"),
+                 obj = with_suffix(o.out, ".obj"), png = with_suffix(o.out, ".png");
+  infer::check_writable({npy, binvox, obj, png});
 
   rt::Context context(o.context);
   infer::Predictor predictor(context, checkpoint, o.checkpoint.string(), 1);
@@ -75,10 +79,10 @@ int run_predict(const PredictOptions& o) {
   infer::check_validation(context);
 
   const std::vector<std::size_t> shape{nn::kVoxels, nn::kVoxels, nn::kVoxels};
-  out::write_npy(with_suffix(o.out, ".npy"), volume, shape);
-  out::write_binvox(with_suffix(o.out, ".binvox"), volume, 0.5f);
-  data::write_obj(with_suffix(o.out, ".obj"), out::marching_cubes(volume, nn::kVoxels, 0.5f));
-  data::write_png(with_suffix(o.out, ".png"), infer::prediction_figure(input, volume));
+  out::write_npy(npy, volume, shape);
+  out::write_binvox(binvox, volume, 0.5f);
+  data::write_obj(obj, out::marching_cubes(volume, nn::kVoxels, 0.5f));
+  data::write_png(png, infer::prediction_figure(input, volume));
 
   std::size_t occupied = 0;
   for (float v : volume) occupied += v > 0.5f;

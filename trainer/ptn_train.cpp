@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   std::filesystem::path out, resume;
   std::string device;
   bool validation = false, freeze = false;
-  app.add_option("--config", preset, "preset: paper (f_dim 64) or small (f_dim 16, for CPUs and CI)")->capture_default_str();
+  app.add_option("--config", preset, "preset: paper (f_dim 64, the original's recipe) or small (f_dim 16, for CPUs and CI)")->capture_default_str();
   app.set_config("--config-file", "", "TOML/INI file of options (command-line flags win)");
+  app.allow_config_extras(CLI::config_extras_mode::error);  // a misspelt option must not be ignored
   app.add_option("--data", o.data, "dataset directory (train.ptnd, optional val.ptnd)");
   app.add_option("--out", out, "run directory: checkpoints, log.jsonl, loss.png");
   app.add_option("--resume", resume, "continue the run in this directory from its newest checkpoint");
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--silhouettes", o.silhouettes, "rendered (masks) or projected (ground-truth volumes)")->capture_default_str();
   app.add_option("--views", o.views, "supervising views: all, narrow, sparse or a list such as 0,3,6")->capture_default_str();
   app.add_option("--init", o.init, "weight initialisation: tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))")->capture_default_str();
+  app.add_option("--output-bias", o.output_bias, "initial logit of every voxel (the last layer's bias)")->capture_default_str();
   app.add_flag("--freeze-encoder", freeze, "train the decoder only (the encoder as initialised or loaded)");
   app.add_option("--f-dim", o.f_dim, "model width")->capture_default_str();
   app.add_option("--batch", o.batch, "objects per step")->capture_default_str();
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
   app.add_option("--weight-decay", o.weight_decay, "weight decay")->capture_default_str();
   app.add_flag("--decoupled-decay", o.decoupled_decay, "AdamW-style decay instead of the original's L2");
   app.add_option("--depth-samples", o.depth_samples, "projector samples along each ray")->capture_default_str();
-  app.add_option("--steps", o.steps, "training steps")->capture_default_str();
+  CLI::Option* steps = app.add_option("--steps", o.steps, "training steps")->capture_default_str();
   app.add_option("--minutes", o.minutes, "stop (with a checkpoint) after this many minutes; 0: no limit")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of initialisation and batch sampling")->capture_default_str();
   app.add_option("--eval-every", o.eval_every, "steps between validation IoU evaluations (0: never)")->capture_default_str();
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
     if (resume.empty() == out.empty()) throw std::invalid_argument("give either --out (a new run) or --resume (a run to continue)");
     if (resume.empty() && o.data.empty()) throw std::invalid_argument("--data is required for a new run");
     o.train_encoder = !freeze;
+    if (!resume.empty() && steps->count() == 0) o.steps = 0;  // a resume keeps the run's own --steps
     ptn::rt::ContextOptions co;
     co.device = device;
     co.validation = validation;

@@ -13,7 +13,6 @@
 #include "runtime/error.h"
 #include "runtime/graph.h"
 #include "trainer/cli.h"
-#include "trainer/cli.h"
 
 namespace {
 

@@ -7,3 +7,7 @@ add_executable(ptn_checkpoint_tests
   run_dir_test.cpp)
 target_link_libraries(ptn_checkpoint_tests PRIVATE ptn_checkpoint GTest::gtest_main ptn_warnings)
 gtest_discover_tests(ptn_checkpoint_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
+
+# Reads back every checkpoint of a run directory, for tests/kill_resume.sh.
+add_executable(ptn_check_run check_run.cpp)
+target_link_libraries(ptn_check_run PRIVATE ptn_checkpoint ptn_warnings)

@@ -96,7 +96,8 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
   const std::string name = path.string();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is rejected below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw CheckpointError(name + ": cannot open: " + errno_text(errno));
   struct Closer {
     int fd;

@@ -8,6 +8,7 @@ add_library(ptn_infer STATIC
   input.cpp
   iou.cpp
   nearest.cpp
+  outputs.cpp
   predictor.cpp
   report.cpp
   tally.cpp)

@@ -38,6 +38,7 @@ void check_dataset(const data::Dataset& d, std::uint32_t mask_size) {
   want.view_count = d.info().view_count();  // any view set; the trainer takes the file's
   want.camera = d.info().camera;
   d.check_compatible(want);
+  d.verify();  // a flipped bit must stop the run, not train it on a corrupt record
 }
 
 }  // namespace ptn::run

@@ -24,7 +24,7 @@ void fill_masks(const data::Dataset& d, std::span<const Sample> batch, std::span
 void fill_volumes(const data::Dataset& d, std::span<const Sample> batch, std::span<float> out);
 
 // The dataset must have what the model expects: 64x64 RGB images, masks at mask_size,
-// 32^3 voxels; throws naming the first difference.
+// 32^3 voxels, and every record intact (its CRC-32C); throws naming the first difference.
 void check_dataset(const data::Dataset& d, std::uint32_t mask_size);
 
 }  // namespace ptn::run

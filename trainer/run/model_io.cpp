@@ -1,6 +1,8 @@
 #include "trainer/run/model_io.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include "runtime/error.h"
 
@@ -22,6 +24,11 @@ void read_tensors(const ckpt::Checkpoint& c, const std::string& prefix, const nn
                   std::vector<float>& flat) {
   for (const auto& e : p.entries()) {
     const std::vector<float> v = c.f32(prefix + e.name, shape64(e.shape));
+    // A NaN weight need not show in the loss (ReLU can swallow it), so it is caught here.
+    const auto bad = std::find_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); });
+    if (bad != v.end())
+      throw rt::Error("tensor '" + prefix + e.name + "' holds " + std::to_string(*bad) + " at index " +
+                      std::to_string(bad - v.begin()) + " (NaN or infinite weights)");
     std::copy(v.begin(), v.end(), flat.begin() + static_cast<std::ptrdiff_t>(e.offset));
   }
 }
@@ -43,8 +50,10 @@ ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, boo
 
 std::uint32_t checkpoint_f_dim(const ckpt::Checkpoint& c, const std::string& name) {
   const auto it = c.metadata.find(kFormatKey);
-  if (it == c.metadata.end() || it->second != "ptn-checkpoint 1")
+  if (it == c.metadata.end())
     throw rt::Error(name + ": not a PTN model checkpoint (no '" + kFormatKey + "' metadata)");
+  if (it->second != "ptn-checkpoint 1")
+    throw rt::Error(name + ": unsupported checkpoint format '" + it->second + "' (this reads 'ptn-checkpoint 1')");
   const std::string& text = c.meta(kFDimKey);
   std::uint32_t f = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), f);

@@ -51,17 +51,24 @@ void TrainOptions::validate() const {
     throw std::invalid_argument("--silhouettes must be rendered or projected");
   const auto [p, v] = lambdas();
   if (p == 0 && v == 0) throw std::invalid_argument("both loss weights are zero");
+  if (!std::isfinite(output_bias)) throw std::invalid_argument("--output-bias must be finite");
   if (!(lr > 0) || !std::isfinite(lr)) throw std::invalid_argument("--lr must be positive");
   if (!(weight_decay >= 0)) throw std::invalid_argument("--weight-decay must not be negative");
   if (batch == 0) throw std::invalid_argument("--batch must be positive");
   if (steps == 0) throw std::invalid_argument("--steps must be positive");
   if (depth_samples < 2) throw std::invalid_argument("--depth-samples must be at least 2");
+  // Steps are taken modulo these, and a NaN would silently mean "from --loss" or "no limit".
+  if (checkpoint_every == 0) throw std::invalid_argument("--checkpoint-every must be positive");
+  if (log_every == 0) throw std::invalid_argument("--log-every must be positive");
+  if (!std::isfinite(lambda_proj) || !std::isfinite(lambda_vol))
+    throw std::invalid_argument("--lambda-proj and --lambda-vol must be finite");
+  if (!(minutes >= 0) || !std::isfinite(minutes)) throw std::invalid_argument("--minutes must be finite and >= 0");
 }
 
 nlohmann::json TrainOptions::to_json() const {
   return {{"data", data.string()}, {"f_dim", f_dim}, {"batch", batch}, {"loss", loss},
           {"lambda_proj", lambda_proj}, {"lambda_vol", lambda_vol}, {"silhouettes", silhouettes},
-          {"views", views}, {"train_encoder", train_encoder}, {"init", init}, {"lr", lr}, {"weight_decay", weight_decay},
+          {"views", views}, {"train_encoder", train_encoder}, {"init", init}, {"output_bias", output_bias}, {"lr", lr}, {"weight_decay", weight_decay},
           {"decoupled_decay", decoupled_decay}, {"depth_samples", depth_samples}, {"steps", steps},
           {"seed", seed}, {"minutes", minutes}, {"eval_every", eval_every},
           {"checkpoint_every", checkpoint_every}, {"log_every", log_every}, {"eval_objects", eval_objects}};
@@ -79,6 +86,7 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j) {
   j.at("views").get_to(o.views);
   j.at("train_encoder").get_to(o.train_encoder);
   j.at("init").get_to(o.init);
+  o.output_bias = j.value("output_bias", 0.0f);  // absent in checkpoints of runs before it existed
   j.at("lr").get_to(o.lr);
   j.at("weight_decay").get_to(o.weight_decay);
   j.at("decoupled_decay").get_to(o.decoupled_decay);
@@ -98,12 +106,22 @@ bool apply_preset(const std::string& name, TrainOptions& o) {
     o.f_dim = 64;
     o.batch = 6;
     o.views = "all";
+    o.init = "tf";
+    o.output_bias = 0;
+    o.lr = 1e-4f;
+    o.weight_decay = 1e-3f;
     return true;
   }
   if (name == "small") {
     o.f_dim = 16;
     o.batch = 6;
     o.views = "all";
+    // What learns in minutes from scratch (docs/training.md, "The small recipe"): the
+    // original's recipe needs a pre-trained encoder and tens of thousands of steps.
+    o.init = "he";
+    o.output_bias = -3;
+    o.lr = 1e-3f;
+    o.weight_decay = 0;
     o.eval_every = 200;
     o.checkpoint_every = 200;
     return true;

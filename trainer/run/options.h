@@ -21,6 +21,7 @@ struct TrainOptions {
   std::string views = "all";               // all, narrow (0..105 degrees), sparse (every 45), or "0,3,6"
   bool train_encoder = true;
   std::string init = "tf";                 // tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))
+  float output_bias = 0;                   // initial logit of every voxel (decoder.deconv3.bias)
   float lr = 1e-4f, weight_decay = 1e-3f;
   bool decoupled_decay = false;            // AdamW instead of the original's L2
   std::uint32_t depth_samples = 64;        // projector D' (docs/data.md)
@@ -40,8 +41,9 @@ struct TrainOptions {
   static TrainOptions from_json(const nlohmann::json& j);
 };
 
-// Applies a named preset: "paper" (f_dim 64, batch 6, 24 views) or "small" (f_dim 16,
-// batch 6: the CPU and CI configuration); false for an unknown name.
+// Applies a named preset: "paper" (f_dim 64, batch 6, 24 views, the original's recipe)
+// or "small" (f_dim 16, batch 6, 24 views, He initialisation, output bias -3, lr 1e-3,
+// no weight decay: the CPU and CI configuration); false for an unknown name.
 bool apply_preset(const std::string& name, TrainOptions& o);
 
 }  // namespace ptn::run

@@ -28,13 +28,35 @@ std::vector<LogLine> read_log(const fs::path& path, std::uint64_t up_to) {
   return out;
 }
 
-void append_log(const fs::path& path, const LogLine& l) {
+namespace {
+
+std::string log_text(const LogLine& l) {
   nlohmann::json j{{"step", l.step}, {"seconds", l.seconds}};
   if (!std::isnan(l.loss)) j["loss"] = l.loss, j["proj"] = l.proj, j["vol"] = l.vol;
   if (!std::isnan(l.val_iou)) j["val_iou"] = l.val_iou;
+  return j.dump() + "\n";
+}
+
+}  // namespace
+
+void append_log(const fs::path& path, const LogLine& l) {
   std::ofstream out(path, std::ios::app);
-  out << j.dump() << "\n";
+  out << log_text(l);
   if (!out) throw std::runtime_error(path.string() + ": cannot write the log");
+}
+
+void rewrite_log(const fs::path& path, const std::vector<LogLine>& lines) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    for (const LogLine& l : lines) out << log_text(l);
+    out.close();
+    if (!out) throw std::runtime_error(path.string() + ": cannot write the log (" + tmp.string() + ")");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path.string() + ": cannot write the log: " + ec.message());
 }
 
 void write_loss_curve(const fs::path& path, const std::vector<LogLine>& log) {

@@ -19,6 +19,9 @@ struct LogLine {
 std::vector<LogLine> read_log(const std::filesystem::path& path, std::uint64_t up_to);
 // Appends one line.
 void append_log(const std::filesystem::path& path, const LogLine& line);
+// Replaces the log by `lines` through a temporary file and a rename, so that a kill at any
+// moment leaves the old log or the new one; throws when the directory cannot be written.
+void rewrite_log(const std::filesystem::path& path, const std::vector<LogLine>& lines);
 // The training loss (log scale) and, below it, the validation IoU, as a PNG.
 void write_loss_curve(const std::filesystem::path& path, const std::vector<LogLine>& log);
 

@@ -84,11 +84,16 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   std::uint64_t start_step = 0;
   std::uint64_t rng_state = o.seed;
   ckpt::Checkpoint resumed;
+  fs::path resumed_from;
   if (resume) {
     const ckpt::LatestCheckpoint latest = ckpt::latest_checkpoint(run_dir);
+    if (!latest.path)  // one line, with the newest file's problem: the likely cause
+      throw std::runtime_error(run_dir.string() + ": no readable checkpoint to resume from" +
+                               (latest.skipped.empty() ? "" : " (newest: " + latest.skipped.front() + ")"));
     for (const std::string& s : latest.skipped) std::fprintf(stderr, "warning: %s\n", s.c_str());
-    if (!latest.path) throw std::runtime_error(run_dir.string() + ": no readable checkpoint to resume from");
     resumed = std::move(latest.checkpoint);
+    resumed_from = *latest.path;
+    checkpoint_f_dim(resumed, resumed_from.string());  // a PTN checkpoint of a format this reads
     TrainOptions stored = TrainOptions::from_json(nlohmann::json::parse(resumed.meta("ptn.train_options")));
     stored.steps = std::max(stored.steps, o.steps);
     stored.minutes = o.minutes;
@@ -108,6 +113,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   check_dataset(train_set, train_set.info().mask_width);
   std::optional<data::Dataset> val_set;
   if (fs::exists(o.data / "val.ptnd")) val_set.emplace(data::Dataset::open(o.data / "val.ptnd"));
+  if (val_set) check_dataset(*val_set, train_set.info().mask_width);
   const data::DatasetInfo& info = train_set.info();
   const double azimuth_step = info.views.size() > 1 ? info.views[1].azimuth - info.views[0].azimuth : 15.0;
 
@@ -124,10 +130,16 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   tc.adam.weight_decay = o.weight_decay;
   tc.decay = o.decoupled_decay ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2;
   nn::TrainStep step(ctx, model, tc);
-  if (resume) load_model(ctx, model, resumed, true);
-  else
+  if (resume) {
+    try {
+      load_model(ctx, model, resumed, true);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(resumed_from.string() + ": " + e.what());
+    }
+  } else
     ctx.upload(model.parameters().all_values().view,
-               model.parameters().initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He));
+               model.initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He,
+                                    o.output_bias));
 
   // The original's targets: the ground-truth volume projected by the same projector.
   rt::Graph project_truth(ctx);
@@ -146,20 +158,19 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
 
   const fs::path log_path = run_dir / "log.jsonl";
   std::vector<LogLine> log = resume ? read_log(log_path, start_step) : std::vector<LogLine>{};
-  {  // the log as of the checkpoint: lines written after it are replayed anew
-    std::ofstream rewrite(log_path, std::ios::trunc);
-  }
-  for (const LogLine& l : log) append_log(log_path, l);
+  rewrite_log(log_path, log);  // the log as of the checkpoint: lines written after it are replayed anew
 
   data::Rng rng(rng_state);
   // The generator's state before the next batch was drawn: what a resumed run starts from.
   std::uint64_t rng_at_next = rng.state();
+  fs::path last_checkpoint = resume ? resumed_from : fs::path{};
   auto save = [&](std::uint64_t at) {
     ckpt::Checkpoint c = save_model(ctx, model, true);
     c.metadata["ptn.train_options"] = o.to_json().dump();
     c.tensors["train.step"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{at}, {1});
     c.tensors["train.rng"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{rng_at_next}, {1});
     ckpt::write_checkpoint(ckpt::checkpoint_path(run_dir, at), c);
+    last_checkpoint = ckpt::checkpoint_path(run_dir, at);
     write_loss_curve(run_dir / "loss.png", log);
   };
 
@@ -192,9 +203,13 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     const nn::StepLosses losses = step.run(static_cast<std::uint32_t>(s + 1));
     filling.get();
     ++s;
-    if (!std::isfinite(losses.total())) {
-      std::fprintf(stderr, "error: the loss is %g at step %llu; stopping, the last checkpoint is kept\n",
-                   losses.total(), static_cast<unsigned long long>(s));
+    if (!std::isfinite(losses.total()) || !std::isfinite(losses.parameter_sum)) {
+      const std::string what = !std::isfinite(losses.total()) ? "the loss is " + std::to_string(losses.total())
+                                                               : std::string("the weights hold NaN or Inf");
+      const std::string kept = last_checkpoint.empty() ? std::string("no checkpoint was written yet")
+                                                        : "the last checkpoint, " + last_checkpoint.string() + ", is kept";
+      std::fprintf(stderr, "error: %s at step %llu; stopping: %s\n", what.c_str(), static_cast<unsigned long long>(s),
+                   kept.c_str());
       return 1;
     }
     smoothed = std::isnan(smoothed) ? losses.total() : 0.95 * smoothed + 0.05 * losses.total();

@@ -1,0 +1,101 @@
+// ptn-bench-step: the whole PTN training step (nn::TrainStep) at the paper's size, with
+// the encoder frozen and trained: wall time per step, objects/s, the nodes' device
+// times from the graph's timestamps, summed per kernel, and the device memory held.
+// benchmarks/ptn_torch.py bench times the same step in PyTorch (docs/benchmarks.md).
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "nn/train_step.h"
+#include "runtime/context.h"
+#include "trainer/cli.h"
+
+namespace {
+
+using namespace ptn;
+
+std::vector<float> uniform(std::size_t n, std::uint32_t seed, float lo, float hi) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<float> d(lo, hi);
+  std::vector<float> v(n);
+  for (float& x : v) x = d(gen);
+  return v;
+}
+
+struct Options {
+  std::uint32_t f_dim = 64, batch = 6, views = 24, depth = 64, steps = 5;
+  bool profile = false;
+};
+
+void bench(rt::Context& ctx, const Options& o, bool train_encoder) {
+  nn::PtnModel model(ctx, {o.f_dim, o.batch});
+  nn::TrainConfig config;
+  config.stored_views = nn::view_set(o.views);
+  config.depth_samples = o.depth;
+  config.train_encoder = train_encoder;
+  nn::TrainStep step(ctx, model, config);
+  nn::Parameters& p = model.parameters();
+  ctx.upload(p.all_values().view, p.initial_values(1));
+  ctx.upload(step.images().buffer(), uniform(step.images().numel(), 1, -1.0f, 1.0f));
+  std::vector<float> masks = uniform(step.masks().numel(), 2, 0.0f, 1.0f);
+  for (float& x : masks) x = x > 0.7f ? 1.0f : 0.0f;
+  ctx.upload(step.masks().buffer(), masks);
+
+  step.run(1);  // records the graph, compiles pipelines, touches every page
+  std::vector<double> wall, device;
+  std::map<std::string, double> per_kernel;
+  for (std::uint32_t s = 0; s < o.steps; ++s) {
+    const auto t0 = std::chrono::steady_clock::now();
+    step.run(s + 2);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    double ms = 0;
+    for (const rt::NodeProfile& n : step.graph().profile()) {
+      ms += n.ms;
+      per_kernel[n.name] += n.ms / o.steps;
+    }
+    device.push_back(ms * 1e-3);
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(device.begin(), device.end());
+  const double median = wall[wall.size() / 2];
+  const rt::MemoryUsage mem = ctx.memory_usage();
+  std::printf("f_dim %u, batch %u x %u views, %u depth samples, encoder %s: step %.3f s median (min %.3f, %u steps), "
+              "%.2f objects/s; device time %.3f s; device memory %.1f MiB in buffers, %.1f MiB reserved\n",
+              o.f_dim, o.batch, o.views, o.depth, train_encoder ? "trained" : "frozen", median, wall.front(), o.steps,
+              o.batch / median, device[device.size() / 2], mem.in_use / 1048576.0, mem.reserved / 1048576.0);
+  std::vector<std::pair<double, std::string>> rows;
+  for (const auto& [name, ms] : per_kernel) rows.emplace_back(ms, name);
+  std::sort(rows.rbegin(), rows.rend());
+  for (const auto& [ms, name] : rows) std::printf("  %-48s %9.2f ms\n", name.c_str(), ms);
+  if (o.profile) std::printf("last step, node by node:\n%s", step.graph().profile_report().c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ptn-bench-step: times the whole PTN training step on the Vulkan device"};
+  Options o;
+  std::string encoder = "both", device;
+  app.add_option("--f-dim", o.f_dim, "model width (paper: 64)");
+  app.add_option("--batch", o.batch, "objects per step")->check(CLI::PositiveNumber);
+  app.add_option("--views", o.views, "supervising views per object")->check(CLI::PositiveNumber);
+  app.add_option("--depth-samples", o.depth, "projector samples along each ray")->check(CLI::Range(2u, 1024u));
+  app.add_option("--steps", o.steps, "timed steps (after one untimed)")->check(CLI::PositiveNumber);
+  app.add_option("--encoder", encoder, "frozen, trained or both")->check(CLI::IsMember({"frozen", "trained", "both"}));
+  app.add_flag("--profile", o.profile, "print every node of the last step");
+  app.add_option("--device", device, "Vulkan device index or name substring (or PTN_DEVICE)");
+  if (auto status = ptn::parse_command_line(app, argc, argv)) return *status;
+  return ptn::run_reporting_errors([&] {
+    rt::ContextOptions options;
+    options.device = device;
+    rt::Context ctx(options);
+    std::printf("device %s\n", rt::describe(ctx.info()).c_str());
+    if (encoder != "trained") bench(ctx, o, false);
+    if (encoder != "frozen") bench(ctx, o, true);
+    return 0;
+  });
+}
