@@ -96,6 +96,11 @@ int main(int argc, char** argv) {
     std::printf("device %s\n", rt::describe(ctx.info()).c_str());
     if (encoder != "trained") bench(ctx, o, false);
     if (encoder != "frozen") bench(ctx, o, true);
+    if (ctx.instance().validation()) {  // PTN_VALIDATION=1: the run doubles as a validation check
+      const std::size_t n = ctx.instance().validation_messages().size();
+      std::printf("validation layer (synchronization validation on): %zu messages\n", n);
+      if (n) return 1;
+    }
     return 0;
   });
 }
