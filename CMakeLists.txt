@@ -13,6 +13,7 @@ endif()
 option(PTN_WERROR "Treat warnings in the project's own code as errors" OFF)
 option(PTN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PTN_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+include(cmake/Sanitize.cmake)  # PTN_SANITIZE, PTN_FUZZ
 
 find_package(Vulkan 1.3 REQUIRED)          # headers only: volk loads the entry points
 find_package(CLI11 REQUIRED)
@@ -35,6 +36,9 @@ add_library(ptn_warnings INTERFACE)
 target_compile_options(ptn_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
                        -Wno-missing-field-initializers $<$<BOOL:${PTN_WERROR}>:-Werror>)
 
+if(PTN_SANITIZE)
+  add_subdirectory(tests/sanitizers)
+endif()
 add_subdirectory(runtime)
 add_subdirectory(nn)
 add_subdirectory(trainer)
@@ -42,6 +46,7 @@ add_subdirectory(trainer)
 if(PTN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/fuzz)
 endif()
 if(PTN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

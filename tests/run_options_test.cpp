@@ -66,5 +66,26 @@ TEST(TrainOptions, PresetsValidationAndJson) {
   EXPECT_EQ(b.lr, a.lr);
 }
 
+// Found by tests/fuzz/train_options_fuzz.cpp: a stored number that does not fit its field was
+// cast anyway (1e30 into an unsigned int is undefined behaviour; -1 wrapped, 2.5 truncated).
+TEST(TrainOptions, JsonNumbersMustFitTheirFields) {
+  const nlohmann::json good = TrainOptions{}.to_json();
+  const std::pair<const char*, nlohmann::json> cases[] = {
+      {"depth_samples", 6.666664666662e15}, {"f_dim", -1}, {"batch", 2.5}, {"steps", "10"},
+      {"seed", -3}, {"eval_objects", 4294967296u}, {"lr", 1e300}, {"minutes", true},
+  };
+  for (const auto& [key, value] : cases) {
+    nlohmann::json j = good;
+    j[key] = value;
+    try {
+      TrainOptions::from_json(j);
+      ADD_FAILURE() << key << " = " << value.dump() << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(TrainOptions::from_json(good).to_json(), good);
+}
+
 }  // namespace
 }  // namespace ptn::run

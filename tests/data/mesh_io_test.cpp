@@ -119,7 +119,7 @@ TEST(MeshIo, BrokenFixturesNameTheFileAndTheCause) {
       {"mesh_broken_token.off", "non-numeric"},  {"mesh_broken_index.off", "out of range"},
   };
   for (const auto& [file, cause] : cases) {
-    const std::string message = error_of([&] { load_mesh(kFiles / file); });
+    const std::string message = error_of([f = file] { load_mesh(kFiles / f); });
     EXPECT_NE(message.find(file), std::string::npos) << message;
     EXPECT_NE(message.find(cause), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;

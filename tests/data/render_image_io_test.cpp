@@ -1,8 +1,10 @@
 // write_png / read_image / decode_image: round trips, alpha, and errors on bad bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 #include "trainer/data/error.h"
@@ -80,6 +82,87 @@ TEST(ImageIo, ReadsBmp) {
   ASSERT_EQ(img.width, 2u);
   ASSERT_EQ(img.channels, 3u);
   EXPECT_EQ(img.pixels, (std::vector<std::uint8_t>{30, 20, 10, 60, 50, 40}));
+}
+
+TEST(ImageIo, ReadsJpeg) {
+  const Image img = read_image(fs::path(PTN_TEST_FILES) / "render_gradient_5x4.jpg");
+  EXPECT_EQ(img.width, 5u);
+  EXPECT_EQ(img.height, 4u);
+  EXPECT_EQ(img.channels, 3u);
+}
+
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/crash_jpeg_huffman_counts.jpg): stb_image
+// 2.27 builds a Huffman table of any code count and writes past its 256-entry arrays.
+TEST(ImageIo, RefusesJpegHuffmanTablesOfMoreThan256Codes) {
+  // SOI, a DHT of one table whose 16 counts of 32 make 512 codes, EOI; filled in place, since
+  // GCC 12 warns falsely (-Warray-bounds) on insert here.
+  std::vector<std::uint8_t> jpeg(7 + 16 + 2, 32);
+  const std::uint8_t head[] = {0xff, 0xd8, 0xff, 0xc4, 0x00, 0x13, 0x00};
+  std::copy(std::begin(head), std::end(head), jpeg.begin());
+  jpeg[23] = 0xff;
+  jpeg[24] = 0xd9;
+  try {
+    decode_image(jpeg, "huffman.jpg");
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("huffman.jpg: not a readable image (corrupt JPEG: a Huffman table of 512 codes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/oom_png_idat_length.png): stb_image 2.27
+// sizes its buffer from an IDAT chunk's length before reading it, 2 GiB for a 145-byte file.
+TEST(ImageIo, RefusesPngChunksRunningPastTheEnd) {
+  const std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',          // signature
+                                      0, 0, 0, 13, 'I', 'H', 'D', 'R', 0, 0, 0, 2, 0, 0, 0, 2,  // 2x2
+                                      8, 0, 0, 0, 0, 0, 0, 0, 0,                                // grey, CRC 0
+                                      0x40, 0x40, 0, 0x45, 'I', 'D', 'A', 'T', 0x78, 0x5e};     // 1 GB claimed
+  try {
+    decode_image(png, "idat.png");
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("idat.png: not a readable image (corrupt PNG: a chunk of 1077936197 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/timeout_bmp_8965x9476.bmp): a header
+// claiming more pixels than the file could hold had stb fill them all, 5 s and 1 GB here.
+TEST(ImageIo, RefusesMorePixelsThanTheFileCanHold) {
+  const std::vector<std::uint8_t> bmp{'B', 'M', 62, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header
+                                      40, 0, 0, 0, 0x05, 0x23, 0, 0, 0x04, 0x25, 0, 0,  // 8965 x 9476
+                                      1, 0, 24, 0, 0, 0, 0, 0, 8, 0, 0, 0,
+                                      0x13, 0x0b, 0, 0, 0x13, 0x0b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                      10, 20, 30, 40, 50, 60, 0, 0};
+  try {
+    decode_image(bmp, "big.bmp");
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.bmp: not a readable image (8965x9476 is more than a 62-byte file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/crash_jpeg_undefined_table.jpg): stb_image
+// 2.27 decodes a scan with a Huffman table no DHT defined, indexing with uninitialised memory.
+TEST(ImageIo, RefusesJpegScansWithUndefinedHuffmanTables) {
+  const std::vector<std::uint8_t> jpeg{
+      0xff, 0xd8,                                                             // SOI
+      0xff, 0xc0, 0, 11, 8, 0, 8, 0, 8, 1, 1, 0x11, 0,                        // SOF0: 8x8, 1 component
+      0xff, 0xc4, 0, 20, 0x00, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  // DHT: DC 0 only
+      0xff, 0xda, 0, 8, 1, 1, 0x00, 0, 63, 0,                                 // SOS: DC 0 and AC 0
+      0x00, 0xff, 0xd9};
+  try {
+    decode_image(jpeg, "tables.jpg");
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("tables.jpg: not a readable image (corrupt JPEG: a scan uses Huffman table AC 0"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ImageIo, ErrorsNameTheFile) {

@@ -71,7 +71,8 @@ TEST(Sheet, DrawTextStaysInItsLineAndClips) {
   EXPECT_LT(c1, 3u + 14);  // two characters of at most 7 pixels
   // Scaled text is larger; out-of-range bytes and positions neither crash nor draw outside.
   Image big(60, 40, 1, 255);
-  draw_text(big, -5, -3, std::string("\x01\xff\n\x7f long text running off", 28), {0, 0, 0}, 2);
+  const char odd[] = "\x01\xff\n\x7f long text running off";  // its NUL is one more odd byte
+  draw_text(big, -5, -3, std::string(odd, sizeof odd), {0, 0, 0}, 2);
   draw_text(big, 1000, 1000, "x", {0, 0, 0});
   int dark = 0;
   for (auto v : big.pixels) dark += v == 0;

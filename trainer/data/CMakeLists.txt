@@ -8,7 +8,13 @@ find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)  # libstb-dev compiles the implementations into libstb
 add_library(ptn_stb INTERFACE)
 target_include_directories(ptn_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
-target_link_libraries(ptn_stb INTERFACE ${STB_LIBRARY})
+set(ptn_tinyobjloader tinyobjloader::tinyobjloader)
+if(PTN_SANITIZE)  # the same sources, compiled under the sanitizers (tests/sanitizers)
+  target_link_libraries(ptn_stb INTERFACE ptn_stb_sanitized)
+  set(ptn_tinyobjloader ptn_tinyobjloader_sanitized)
+else()
+  target_link_libraries(ptn_stb INTERFACE ${STB_LIBRARY})
+endif()
 
 add_library(ptn_data_core INTERFACE)  # the shared value types: mesh.h, volume.h, image.h, ...
 target_include_directories(ptn_data_core INTERFACE ${PROJECT_SOURCE_DIR})
@@ -25,7 +31,7 @@ function(ptn_data_library name)
   target_link_libraries(ptn_data_${name} PUBLIC ptn_data_core PRIVATE ptn_warnings ${ARGN})
 endfunction()
 
-ptn_data_library(mesh tinyobjloader::tinyobjloader)
+ptn_data_library(mesh ${ptn_tinyobjloader})
 ptn_data_library(render ptn_stb)
 ptn_data_library(synth)
 ptn_data_library(dataset nlohmann_json::nlohmann_json Threads::Threads)

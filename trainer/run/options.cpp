@@ -1,10 +1,41 @@
 #include "trainer/run/options.h"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace ptn::run {
+namespace {
+
+// The stored options come from a file: each number is checked before it is converted, since
+// nlohmann's get_to casts without a check (1e30 into an unsigned int is undefined behaviour,
+// -1 wraps, 2.5 truncates).
+[[noreturn]] void bad_number(const char* key, const nlohmann::json& v, const std::string& wanted) {
+  std::string message = "train options: '";  // appended piece by piece: GCC 12 -Wrestrict
+  message.append(key).append("' is ").append(v.dump().substr(0, 40)).append(", not ").append(wanted);
+  throw std::invalid_argument(message);
+}
+
+template <typename T>
+void get_whole(const nlohmann::json& j, const char* key, T& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() > std::numeric_limits<T>::max())
+    bad_number(key, v, std::string("a whole number from 0 to ").append(std::to_string(std::numeric_limits<T>::max())));
+  out = static_cast<T>(v.get<std::uint64_t>());
+}
+
+template <typename T>
+void get_real(const nlohmann::json& j, const char* key, T& out) {
+  const nlohmann::json& v = j.at(key);
+  if (!v.is_number()) bad_number(key, v, "a number");
+  const double d = v.get<double>();
+  if (std::fabs(d) > std::numeric_limits<T>::max()) bad_number(key, v, "a number in range");
+  out = static_cast<T>(d);
+}
+
+}  // namespace
 
 std::pair<float, float> TrainOptions::lambdas() const {
   float p = loss == "vol" ? 0.0f : 1.0f, v = loss == "proj" ? 0.0f : 1.0f;
@@ -77,27 +108,28 @@ nlohmann::json TrainOptions::to_json() const {
 TrainOptions TrainOptions::from_json(const nlohmann::json& j) {
   TrainOptions o;
   o.data = j.at("data").get<std::string>();
-  j.at("f_dim").get_to(o.f_dim);
-  j.at("batch").get_to(o.batch);
+  get_whole(j, "f_dim", o.f_dim);
+  get_whole(j, "batch", o.batch);
   j.at("loss").get_to(o.loss);
-  j.at("lambda_proj").get_to(o.lambda_proj);
-  j.at("lambda_vol").get_to(o.lambda_vol);
+  get_real(j, "lambda_proj", o.lambda_proj);
+  get_real(j, "lambda_vol", o.lambda_vol);
   j.at("silhouettes").get_to(o.silhouettes);
   j.at("views").get_to(o.views);
   j.at("train_encoder").get_to(o.train_encoder);
   j.at("init").get_to(o.init);
-  o.output_bias = j.value("output_bias", 0.0f);  // absent in checkpoints of runs before it existed
-  j.at("lr").get_to(o.lr);
-  j.at("weight_decay").get_to(o.weight_decay);
+  // Absent in checkpoints of runs before it existed.
+  if (j.contains("output_bias")) get_real(j, "output_bias", o.output_bias);
+  get_real(j, "lr", o.lr);
+  get_real(j, "weight_decay", o.weight_decay);
   j.at("decoupled_decay").get_to(o.decoupled_decay);
-  j.at("depth_samples").get_to(o.depth_samples);
-  j.at("steps").get_to(o.steps);
-  j.at("seed").get_to(o.seed);
-  j.at("minutes").get_to(o.minutes);
-  j.at("eval_every").get_to(o.eval_every);
-  j.at("checkpoint_every").get_to(o.checkpoint_every);
-  j.at("log_every").get_to(o.log_every);
-  j.at("eval_objects").get_to(o.eval_objects);
+  get_whole(j, "depth_samples", o.depth_samples);
+  get_whole(j, "steps", o.steps);
+  get_whole(j, "seed", o.seed);
+  get_real(j, "minutes", o.minutes);
+  get_whole(j, "eval_every", o.eval_every);
+  get_whole(j, "checkpoint_every", o.checkpoint_every);
+  get_whole(j, "log_every", o.log_every);
+  get_whole(j, "eval_objects", o.eval_objects);
   return o;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "trainer/data/error.h"
+#include "trainer/data/render/stb_guard.h"
 
 namespace ptn::data {
 namespace {
@@ -27,6 +28,15 @@ std::string stb_reason() {
 
 [[noreturn]] void unreadable(const std::string& name, const std::string& reason) {
   throw DataError(name + ": not a readable image (" + reason + ")");
+}
+
+// The most pixels a file of each format can hold per byte, with room to spare: PNG's deflate
+// expands at most about 1032 times, at 8 pixels a byte for 1-bit images; a JPEG codes at least
+// one bit per 8x8 block; stb reads BMP of 4 bits a pixel or more. A header claiming more is a
+// few hundred bytes asking the decoder to fill gigabytes for seconds (found by
+// tests/fuzz/image_fuzz.cpp: a 337-byte BMP of 8965x9476 took 5 s and 1 GB).
+std::uint64_t max_pixels_per_byte(std::uint8_t first_byte) {
+  return first_byte == 0x89 ? 16384 : first_byte == 0xff ? 1024 : 8;
 }
 
 // stb_image reads more formats than we trust; TGA, for one, has no signature, so any
@@ -83,6 +93,10 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name)
   if (bytes.empty()) unreadable(name, "empty");
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) unreadable(name, "larger than 2 GiB");
   if (!known_signature(bytes)) unreadable(name, "not PNG, JPEG or BMP");
+  // What stb_image would mishandle (stb_guard.h).
+  const std::string problem = bytes[0] == 0x89 ? png_chunk_problem(bytes)
+                              : bytes[0] == 0xff ? jpeg_huffman_problem(bytes) : std::string();
+  if (!problem.empty()) unreadable(name, problem);
   const int len = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
   // The header alone first, so that no huge image is ever allocated.
@@ -90,6 +104,12 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name)
   if (w <= 0 || h <= 0 || w > kMaxSide || h > kMaxSide)
     unreadable(name, std::to_string(w) + "x" + std::to_string(h) + " is not within 16384x16384");
   if (channels < 1 || channels > 4) unreadable(name, std::to_string(channels) + " channels");
+  if (std::uint64_t(w) * std::uint64_t(h) > max_pixels_per_byte(bytes[0]) * bytes.size()) {
+    std::string reason = std::to_string(w);  // appended piece by piece: GCC 12 -Wrestrict
+    reason.append("x").append(std::to_string(h)).append(" is more than a ").append(std::to_string(bytes.size()));
+    reason.append("-byte file of its format can hold (truncated?)");
+    unreadable(name, reason);
+  }
   int dw = 0, dh = 0, dc = 0;
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes.data(), len, &dw, &dh, &dc, 0),
                                                  stbi_image_free);

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The sanitizer job (docs/reliability.md): builds build-asan with clang under ASan + UBSan,
+# runs ctest there (any sanitizer report fails it), then each fuzz target for a short while
+# over its corpus. Run after scripts/setup.sh, which installs the project's own packages;
+# this installs only what it adds (clang, its runtimes, llvm-symbolizer).
+#   PTN_FUZZ_SECONDS   seconds per fuzz target (default 10)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=build-asan
+fuzz_seconds=${PTN_FUZZ_SECONDS:-10}
+
+need=(clang libclang-rt-14-dev llvm)
+missing=()
+for p in "${need[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  as_root=()
+  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPTN_SANITIZE=ON -DPTN_BUILD_BENCHMARKS=OFF
+cmake --build "$build" -j"$(nproc)"
+
+# ctest sets the sanitizers' options itself (cmake/Sanitize.cmake); reports land in files.
+# Left out, to keep CI within its time: kill_resume and ptn_train_learns, minutes of training
+# each under ASan, whose point is crash safety and learning; the trainer's code they run is run
+# under the sanitizers by ptn_train_resume and bad_input.
+# The limits of a small real device (docs/reliability.md, Device limits): scripts/test.sh
+# tests with the device's own, this run with these.
+export PTN_LIMITS=workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128
+status=0
+ctest --test-dir "$build" -j"$(nproc)" --output-on-failure -E '^(kill_resume|ptn_train_learns)$' || status=1
+reports=("$build"/sanitizer-reports/*)
+if [ -e "${reports[0]}" ]; then
+  echo "sanitizer reports (${#reports[@]}):"
+  for r in "${reports[@]}"; do echo "== $r"; head -n 40 "$r"; done
+  status=1
+fi
+[ "$status" -eq 0 ] || { echo "sanitizer tests failed"; exit 1; }
+
+# Each fuzz target, from its corpus; new inputs go to a scratch folder, crashes to fuzz-artifacts/.
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+artifacts=$build/fuzz-artifacts
+mkdir -p "$artifacts"
+for target in "$build"/tests/fuzz/*_fuzz; do
+  name=$(basename "$target" _fuzz)
+  scratch=$(mktemp -d)
+  echo "fuzzing $name for ${fuzz_seconds}s"
+  if ! "$target" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$artifacts/$name-" "$scratch" "tests/fuzz/corpus/$name" 2>"$build/fuzz-$name.log"; then
+    tail -n 60 "$build/fuzz-$name.log"
+    echo "fuzz target $name failed: the input is in $artifacts; add it to tests/fuzz/corpus/$name and fix the parser"
+    status=1
+  fi
+  grep -h "stat::number_of_executed_units" "$build/fuzz-$name.log" || true
+  rm -rf "$scratch"
+done
+exit "$status"
