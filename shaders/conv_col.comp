@@ -15,7 +15,7 @@ layout(binding = 1) readonly buffer Small { float small[]; };
 #define GEMM_K pc.p.small_c
 
 struct GemmCol { uint n; uint small_base; uint direct_base; bool valid; };
-struct GemmK { uint offset; };
+struct GemmK { uint offset; uint a_at; };
 
 GemmCol gemm_col(uint n) {
   GemmCol c;
@@ -27,10 +27,14 @@ GemmCol gemm_col(uint n) {
   return c;
 }
 bool gemm_col_valid(GemmCol c) { return c.valid; }
-GemmK gemm_k(uint k) { return GemmK(k * conv_small_size()); }
+GemmK gemm_k(uint k) { return GemmK(k * conv_small_size(), k * GEMM_M); }
+void gemm_k_next(inout GemmK q) {
+  q.offset += conv_small_size();
+  q.a_at += GEMM_M;
+}
 
-uint gemm_a_index(uint m, uint k) { return k * GEMM_M + m; }
-float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[gemm_a_index(m, k)] : 0.0; }
+#define GEMM_A_ROW_STRIDE 1
+uint gemm_a_at(GemmK q) { return q.a_at; }
 float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
 
 // The column buffer (or, direct, the large tensor), binding 2.

@@ -23,9 +23,24 @@ float conv_output(float acc, float previous, float bias_value) { return conv_act
 // (d, h, w) of a linear position in a d x h x w grid.
 uvec3 conv_unflatten(uint i, uint h, uint w) { return uvec3(i / (h * w), (i / w) % h, i % w); }
 
+// p + (0, 0, 1) in a grid of `size`, w carrying into h and h into d; returns which of d, h, w
+// wrapped to 0 (d wraps last: the whole grid was stepped through). No divisions (gemm.glsl).
+bvec3 conv_step(inout ivec3 p, ivec3 size) {
+  p.z += 1;
+  const bool wz = p.z == size.z;
+  p.z = wz ? 0 : p.z;
+  p.y += wz ? 1 : 0;
+  const bool wy = p.y == size.y;
+  p.y = wy ? 0 : p.y;
+  p.x += wy ? 1 : 0;
+  const bool wx = p.x == size.x;
+  p.x = wx ? 0 : p.x;
+  return bvec3(wx, wy, wz);
+}
+
 // Large-side coordinates of small position s before adding the tap: s * stride - pad.
-ivec3 conv_origin(uvec3 s) {
-  return ivec3(s) * ivec3(pc.p.s_d, pc.p.s_h, pc.p.s_w) - ivec3(pc.p.p_d, pc.p.p_h, pc.p.p_w);
+ivec3 conv_origin(ivec3 s) {
+  return s * ivec3(pc.p.s_d, pc.p.s_h, pc.p.s_w) - ivec3(pc.p.p_d, pc.p.p_h, pc.p.p_w);
 }
 
 // Linear large-side index, or -1 outside the large grid.

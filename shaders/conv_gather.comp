@@ -15,13 +15,13 @@ layout(binding = 2) readonly buffer Bias { float bias[]; };
 #define GEMM_K (pc.p.large_c * conv_taps())
 
 struct GemmCol { ivec3 origin; uint large_base; uint out_base; bool valid; };
-struct GemmK { uint channel_offset; ivec3 tap; };
+struct GemmK { uint k; uint channel_offset; ivec3 tap; };
 
 GemmCol gemm_col(uint n) {
   GemmCol c;
   c.valid = n < GEMM_N;
   const uint S = conv_small_size(), b = c.valid ? n / S : 0, s = n % S;
-  c.origin = conv_origin(conv_unflatten(s, pc.p.small_h, pc.p.small_w));
+  c.origin = conv_origin(ivec3(conv_unflatten(s, pc.p.small_h, pc.p.small_w)));
   c.large_base = b * pc.p.large_c * conv_large_size();
   c.out_base = b * pc.p.small_c * S + s;
   return c;
@@ -30,11 +30,17 @@ bool gemm_col_valid(GemmCol c) { return c.valid; }
 
 GemmK gemm_k(uint k) {
   const uint T = conv_taps();
-  return GemmK((k / T) * conv_large_size(), ivec3(conv_unflatten(k % T, pc.p.k_h, pc.p.k_w)));
+  return GemmK(k, (k / T) * conv_large_size(), ivec3(conv_unflatten(k % T, pc.p.k_h, pc.p.k_w)));
+}
+void gemm_k_next(inout GemmK q) {
+  q.k += 1;
+  // The tap's w, h, d and then the channel, each carrying into the next.
+  const bvec3 wrap = conv_step(q.tap, ivec3(pc.p.k_d, pc.p.k_h, pc.p.k_w));
+  if (wrap.x) q.channel_offset += conv_large_size();
 }
 
-uint gemm_a_index(uint m, uint k) { return m * GEMM_K + k; }
-float gemm_a(uint m, uint k) { return m < GEMM_M ? weight[gemm_a_index(m, k)] : 0.0; }
+#define GEMM_A_ROW_STRIDE GEMM_K
+uint gemm_a_at(GemmK q) { return q.k; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(c.origin + k.tap);

@@ -15,7 +15,7 @@ layout(binding = 1) readonly buffer Large { float large[]; };
 #define GEMM_K (pc.p.batch * conv_small_size())
 
 struct GemmCol { uint n; uint channel_offset; ivec3 tap; bool valid; };
-struct GemmK { uint small_base; uint large_base; ivec3 origin; };
+struct GemmK { uint small_base; uint large_base; ivec3 position; ivec3 origin; };
 
 GemmCol gemm_col(uint n) {
   GemmCol c;
@@ -30,15 +30,22 @@ bool gemm_col_valid(GemmCol c) { return c.valid; }
 
 GemmK gemm_k(uint k) {
   const uint S = conv_small_size(), b = k / S, s = k % S;
-  return GemmK(b * pc.p.small_c * S + s, b * pc.p.large_c * conv_large_size(),
-               conv_origin(conv_unflatten(s, pc.p.small_h, pc.p.small_w)));
+  const ivec3 position = ivec3(conv_unflatten(s, pc.p.small_h, pc.p.small_w));
+  return GemmK(b * pc.p.small_c * S + s, b * pc.p.large_c * conv_large_size(), position, conv_origin(position));
+}
+void gemm_k_next(inout GemmK q) {
+  q.small_base += 1;
+  // The position's w, h, d and then the batch, each carrying into the next.
+  const bvec3 wrap = conv_step(q.position, ivec3(pc.p.small_d, pc.p.small_h, pc.p.small_w));
+  if (wrap.x) {
+    q.small_base += (pc.p.small_c - 1) * conv_small_size();
+    q.large_base += pc.p.large_c * conv_large_size();
+  }
+  q.origin = conv_origin(q.position);
 }
 
-uint gemm_a_index(uint m, uint k) {
-  const uint S = conv_small_size();
-  return (k / S) * pc.p.small_c * S + m * S + k % S;
-}
-float gemm_a(uint m, uint k) { return m < GEMM_M ? small[gemm_a_index(m, k)] : 0.0; }
+#define GEMM_A_ROW_STRIDE conv_small_size()
+uint gemm_a_at(GemmK q) { return q.small_base; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(k.origin + c.tap);

@@ -3,14 +3,18 @@
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
 //   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
-//   uint gemm_a_index(uint m, uint k);      where A(m, k) is in binding 0
-//   float gemm_a(uint m, uint k);           A, zero for m >= GEMM_M
+//   void gemm_k_next(inout GemmK q);        q of k to q of k + 1, without divisions
+//   uint gemm_a_at(GemmK q);  GEMM_A_ROW_STRIDE   A(m, k) is binding 0's float at gemm_a_at(q) + m * stride
 //   float gemm_b(GemmK k, GemmCol c);       B, zero outside the tensor
 //   bool gemm_col_valid(GemmCol c);
 //   uint gemm_c_index(uint m, GemmCol c);   where C(m, n) goes in binding GEMM_C_BINDING
 //   float gemm_finish(uint m, float acc, float previous);  the value stored (bias, activation)
 //   GEMM_ACCUMULATE                         true: previous = the value in C, else 0
 // then calls gemm_main().
+//
+// The lanes variant steps k with gemm_k_next rather than calling gemm_k: lavapipe runs
+// even a uniform integer division once per lane, and splitting k into channel, tap or
+// position took more time than the FMAs where the sums are long (1.4-2x).
 //
 // Two variants, chosen by specialization constant from the device's type:
 // - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
@@ -27,6 +31,7 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
 
+layout(binding = 0) readonly buffer GemmA1 { float gemm_a1[]; };
 layout(binding = 0) readonly buffer GemmA4 { vec4 gemm_a4[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
@@ -39,17 +44,20 @@ void gemm_store(uint m, GemmCol c, float acc) {
 shared float gemm_as[kGemmShared];  // [16 k][64 m]
 shared float gemm_bs[kGemmShared];  // [16 k][64 n]
 
-// A(m0 + i, k + kk) for i < 8, kk < 4, as a[i][kk]; zero for k + kk >= GEMM_K_END.
-void gemm_a_tile(uint m0, uint k, out vec4 a[8]) {
+// A(m0 + i, k + kk) for i < 8, kk < 4, as a[i][kk], where q[kk] is k + kk's state; zero
+// for rows m >= GEMM_M and k + kk >= GEMM_K_END.
+void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
   if (kGemmALayout == 1) {
-    for (uint i = 0; i < 8; ++i) a[i] = gemm_a4[gemm_a_index(min(m0 + i, GEMM_M - 1), k) / 4];
+    const uint at = gemm_a_at(q[0]);
+    for (uint i = 0; i < 8; ++i) a[i] = gemm_a4[(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE) / 4];
   } else if (kGemmALayout == 2) {
     const uint lo = min(m0, GEMM_M - 4), hi = min(m0 + 4, GEMM_M - 4);
     for (uint kk = 0; kk < 4; ++kk) {
       vec4 r0 = vec4(0.0), r1 = vec4(0.0);
       if (k + kk < GEMM_K_END) {
-        r0 = gemm_a4[gemm_a_index(lo, k + kk) / 4];
-        r1 = gemm_a4[gemm_a_index(hi, k + kk) / 4];
+        const uint at = gemm_a_at(q[kk]);
+        r0 = gemm_a4[(at + lo) / 4];
+        r1 = gemm_a4[(at + hi) / 4];
       }
       for (uint i = 0; i < 4; ++i) {
         a[i][kk] = r0[i];
@@ -57,8 +65,11 @@ void gemm_a_tile(uint m0, uint k, out vec4 a[8]) {
       }
     }
   } else {
-    for (uint i = 0; i < 8; ++i)
-      for (uint kk = 0; kk < 4; ++kk) a[i][kk] = k + kk < GEMM_K_END ? gemm_a(m0 + i, k + kk) : 0.0;
+    for (uint kk = 0; kk < 4; ++kk) {
+      const uint at = gemm_a_at(q[kk]);
+      for (uint i = 0; i < 8; ++i)
+        a[i][kk] = k + kk < GEMM_K_END && m0 + i < GEMM_M ? gemm_a1[at + (m0 + i) * GEMM_A_ROW_STRIDE] : 0.0;
+    }
   }
 }
 
@@ -107,19 +118,24 @@ void gemm_lanes_tile(uint m0, uint n0) {
       lo[i][j] = 0.0;
       hi[i][j] = 0.0;
     }
+  GemmK next = gemm_k(GEMM_K_BEGIN);
   for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; k += 4) {
+    GemmK q[4];
+    for (uint kk = 0; kk < 4; ++kk) {
+      q[kk] = next;
+      gemm_k_next(next);
+    }
     vec4 a[8];
-    gemm_a_tile(m0, k, a);
+    gemm_a_tile(m0, k, q, a);
     for (uint kk = 0; kk < 4; ++kk) {
       if (k + kk >= GEMM_K_END) break;
-      const GemmK q = gemm_k(k + kk);
-      const float mine_lo = gemm_b(q, col_lo);
+      const float mine_lo = gemm_b(q[kk], col_lo);
       float b[8];
       GEMM_BROADCAST8(mine_lo, b)
       for (uint i = 0; i < 8; ++i)
         for (uint j = 0; j < 8; ++j) lo[i][j] = fma(a[i][kk], b[j], lo[i][j]);
       if (kGemmWide) {
-        const float mine_hi = gemm_b(q, col_hi);
+        const float mine_hi = gemm_b(q[kk], col_hi);
         GEMM_BROADCAST8(mine_hi, b)
         for (uint i = 0; i < 8; ++i)
           for (uint j = 0; j < 8; ++j) hi[i][j] = fma(a[i][kk], b[j], hi[i][j]);
@@ -152,8 +168,10 @@ void gemm_tiled() {
     for (uint r = 0; r < 4; ++r) {
       const uint k = k0 + lk + 4 * r;
       const bool in_k = k < GEMM_K_END;
-      gemm_as[(lk + 4 * r) * 64 + lm] = in_k ? gemm_a(m0 + lm, k) : 0.0;
-      gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(gemm_k(k), col) : 0.0;
+      const GemmK q = gemm_k(k);
+      const uint m = m0 + lm;
+      gemm_as[(lk + 4 * r) * 64 + lm] = in_k && m < GEMM_M ? gemm_a1[gemm_a_at(q) + m * GEMM_A_ROW_STRIDE] : 0.0;
+      gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(q, col) : 0.0;
     }
     barrier();
     for (uint kk = 0; kk < 16; ++kk) {
