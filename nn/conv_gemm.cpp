@@ -153,18 +153,31 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
                   name);
     return;
   }
-  const rt::BufferView col = g.scratch(m * n * sizeof(float), name + " columns");
-  ConvOptions col_options = o;
-  col_options.accumulate = false;
-  dispatch_gemm(g, gemm, v, m, n, geo.small_c, {rt::in(weight), rt::in(small), rt::out(col)},
-                push_of(geo, col_options, 0), {2.0 * geo.macs(), double(weight.size + small.size + col.size)},
-                name + " gemm");
+  // The column buffer holds whole objects, as many as one descriptor may cover: a device
+  // with a small maxStorageBufferRange (or a large batch) takes them in pieces.
+  const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
+  const std::uint32_t per_piece = static_cast<std::uint32_t>(
+      std::clamp<std::uint64_t>(ctx.limits().max_storage_buffer_range / object_bytes, 1, geo.batch));
+  const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
   const rt::Kernel& col2im = ctx.kernel(shaders::conv_col2im, elementwise_spec(ctx));
   const bool has_bias = bias.buffer != nullptr;
-  const std::uint64_t elements = geo.batch * geo.large_c * geo.large_size();
-  g.dispatch(col2im, col2im.groups_for({elements, 1, 1}),
-             {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
-             push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u), {0, double(col.size + out_large.size)}, name + " col2im");
+  for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
+    ConvGeometry piece = geo;
+    piece.batch = std::min(per_piece, geo.batch - first);
+    const std::string part = per_piece == geo.batch ? name : name + " objects " + std::to_string(first) + "+";
+    ConvOptions col_options = o;
+    col_options.accumulate = false;
+    shader::ConvPush push = push_of(piece, col_options, 0);
+    push.batch_begin = first;
+    dispatch_gemm(g, gemm, v, m, piece.batch * geo.small_size(), geo.small_c, {rt::in(weight), rt::in(small), rt::out(col)},
+                  push, {2.0 * piece.macs(), double(weight.size + small.size + col.size)}, part + " gemm");
+    push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
+    push.batch_begin = first;
+    const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
+    g.dispatch(col2im, col2im.groups_for({elements, 1, 1}),
+               {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
+               push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");
+  }
 }
 
 void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,

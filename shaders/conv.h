@@ -24,6 +24,7 @@ struct ConvPush {
   uint k_begin;     // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
   uint k_count;     // this dispatch adds (lavapipe caps loops at 65535 iterations)
   uint n_tiles;     // GEMM lanes variant: 8-column tiles per workgroup
+  uint batch_begin; // conv_col and conv_col2im: the objects [batch_begin, batch_begin + batch)
 };
 PTN_SHADER_NAMESPACE_END
 

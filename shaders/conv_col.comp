@@ -21,7 +21,7 @@ GemmCol gemm_col(uint n) {
   GemmCol c;
   c.valid = n < GEMM_N;
   c.n = n;
-  const uint S = conv_small_size(), b = c.valid ? n / S : 0, s = n % S;
+  const uint S = conv_small_size(), b = (c.valid ? n / S : 0) + pc.p.batch_begin, s = n % S;
   c.small_base = b * pc.p.small_c * S + s;
   c.direct_base = b * pc.p.large_c * S + s;
   return c;

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // large[b][lc][l] = act(bias[lc] + sum over taps and small positions s with
 // s*stride - pad + tap = l of col[(lc, tap)][(b, s)]), in a fixed order: a gather,
-// so the sum is deterministic. One invocation per large element.
+// so the sum is deterministic. One invocation per large element of the objects
+// batch_begin.. (the column buffer holds only theirs).
 #include "kernel.glsl"
 #include "conv_common.glsl"
 
@@ -36,6 +37,7 @@ void main() {
       }
     }
   }
-  large[e] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? large[e] : 0.0,
-                        (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[lc] : 0.0);
+  const uint i = e + pc.p.batch_begin * pc.p.large_c * L;
+  large[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? large[i] : 0.0,
+                         (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[lc] : 0.0);
 }

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "nn/axpy.h"
+#include "nn/conv_transpose3d.h"
 #include "nn/fill.h"
 #include "nn/linear.h"
 #include "nn/reduce_sum.h"
@@ -58,6 +59,32 @@ TEST(Limits, ReductionIsRightUnderSmallDeviceLimits) {
   const auto xs = random_floats(100003, 6, 0.0f, 1.0f);
   const double want = nn::reduce_sum_reference(xs);
   EXPECT_NEAR(device_sum(ctx, xs), want, 1e-5 * want);
+  EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+}
+
+// A transposed convolution's column buffer is (out channels x taps) x (objects x positions):
+// here 8 x 27 x 64 floats, 55 KB an object. Under a 128 KiB range it is filled two objects
+// at a time (found by the sanitizer job: ptn-eval's 24 views at once under 64 MiB).
+TEST(Limits, TransposedConvolutionColumnsComeInPiecesUnderASmallRange) {
+  rt::Context ctx(lowered("storage_buffer_range=128K"));
+  const nn::Shape xs{5, 3, 4, 4, 4}, ws{3, 8, 3, 3, 3};
+  nn::ConvTranspose3dParams p;
+  p.stride = {2, 2, 2};
+  p.padding = {1, 1, 1};
+  p.activation = nn::Activation::Tanh;
+  const nn::Shape ys = nn::conv_transpose3d_output_shape(xs, ws, p);
+  const auto x = random_floats(nn::numel(xs), 7), w = random_floats(nn::numel(ws), 8), b = random_floats(8, 9);
+  nn::Tensor tx(ctx, xs, "x"), tw(ctx, ws, "w"), tb(ctx, {8}, "b"), ty(ctx, ys, "y");
+  ctx.upload(tx.buffer(), x);
+  ctx.upload(tw.buffer(), w);
+  ctx.upload(tb.buffer(), b);
+  rt::Graph g(ctx);
+  nn::conv_transpose3d_forward(g, tx, tw, tb, ty, p);
+  EXPECT_EQ(g.node_count(), 6u);  // three pieces (2, 2 and 1 objects), each a GEMM and a col2im
+  g.run();
+  EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
+                   nn::conv_transpose3d_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), p)),
+            1e-5);
   EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
 }
 
