@@ -21,16 +21,19 @@ void main() {
   const ivec3 lp = l + pad;
   const uint N = pc.p.batch * S;
   float acc = 0.0;
-  // Only taps with (l + pad - tap) divisible by the stride reach l.
-  for (int td = lp.x % stride.x; td < ksize.x; td += stride.x) {
-    const int sd = (lp.x - td) / stride.x;
-    if (sd < 0 || sd >= small.x) continue;
-    for (int th = lp.y % stride.y; th < ksize.y; th += stride.y) {
-      const int sh = (lp.y - th) / stride.y;
-      if (sh < 0 || sh >= small.y) continue;
-      for (int tw = lp.z % stride.z; tw < ksize.z; tw += stride.z) {
-        const int sw = (lp.z - tw) / stride.z;
-        if (sw < 0 || sw >= small.z) continue;
+  // Only taps with (l + pad - tap) divisible by the stride reach l; each step of a tap by
+  // the stride moves the small position back by one, so no division runs inside the loops
+  // (lavapipe divides once per lane).
+  const ivec3 t0 = lp % stride, s0 = (lp - t0) / stride;
+  for (int td = t0.x, sd = s0.x; td < ksize.x; td += stride.x, --sd) {
+    if (sd < 0) break;
+    if (sd >= small.x) continue;
+    for (int th = t0.y, sh = s0.y; th < ksize.y; th += stride.y, --sh) {
+      if (sh < 0) break;
+      if (sh >= small.y) continue;
+      for (int tw = t0.z, sw = s0.z; tw < ksize.z; tw += stride.z, --sw) {
+        if (sw < 0) break;
+        if (sw >= small.z) continue;
         const uint tap = uint((td * ksize.y + th) * ksize.z + tw);
         const uint s = uint((sd * small.y + sh) * small.z + sw);
         acc += col[(lc * T + tap) * N + b * S + s];
