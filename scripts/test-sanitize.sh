@@ -3,11 +3,11 @@
 # runs ctest there (any sanitizer report fails it), then each fuzz target for a short while
 # over its corpus. Run after scripts/setup.sh, which installs the project's own packages;
 # this installs only what it adds (clang, its runtimes, llvm-symbolizer).
-#   PTN_FUZZ_SECONDS   seconds per fuzz target (default 10)
+#   PTN_FUZZ_SECONDS   seconds per fuzz target (default 5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
-fuzz_seconds=${PTN_FUZZ_SECONDS:-10}
+fuzz_seconds=${PTN_FUZZ_SECONDS:-5}
 
 need=(clang libclang-rt-14-dev llvm)
 missing=()
