@@ -9,18 +9,7 @@ cd "$(dirname "$0")/.."
 build=build-asan
 fuzz_seconds=${PTN_FUZZ_SECONDS:-5}
 
-need=(clang libclang-rt-14-dev llvm)
-missing=()
-for p in "${need[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing: ${missing[*]}"
-  as_root=()
-  [ "$(id -u)" -eq 0 ] || as_root=(sudo)
-  "${as_root[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/install-packages.sh clang libclang-rt-14-dev llvm
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPTN_SANITIZE=ON -DPTN_BUILD_BENCHMARKS=OFF
 cmake --build "$build" -j"$(nproc)"

@@ -101,14 +101,8 @@ TEST(ImageIo, RefusesJpegHuffmanTablesOfMoreThan256Codes) {
   std::copy(std::begin(head), std::end(head), jpeg.begin());
   jpeg[23] = 0xff;
   jpeg[24] = 0xd9;
-  try {
-    decode_image(jpeg, "huffman.jpg");
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("huffman.jpg: not a readable image (corrupt JPEG: a Huffman table of 512 codes"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_unreadable([&] { decode_image(jpeg, "huffman.jpg"); },
+                    "huffman.jpg: not a readable image (corrupt JPEG: a Huffman table of 512 codes");
 }
 
 // Found by tests/fuzz/image_fuzz.cpp (corpus/image/oom_png_idat_length.png): stb_image 2.27
@@ -118,14 +112,8 @@ TEST(ImageIo, RefusesPngChunksRunningPastTheEnd) {
                                       0, 0, 0, 13, 'I', 'H', 'D', 'R', 0, 0, 0, 2, 0, 0, 0, 2,  // 2x2
                                       8, 0, 0, 0, 0, 0, 0, 0, 0,                                // grey, CRC 0
                                       0x40, 0x40, 0, 0x45, 'I', 'D', 'A', 'T', 0x78, 0x5e};     // 1 GB claimed
-  try {
-    decode_image(png, "idat.png");
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("idat.png: not a readable image (corrupt PNG: a chunk of 1077936197 bytes"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_unreadable([&] { decode_image(png, "idat.png"); },
+                    "idat.png: not a readable image (corrupt PNG: a chunk of 1077936197 bytes");
 }
 
 // Found by tests/fuzz/image_fuzz.cpp (corpus/image/timeout_bmp_8965x9476.bmp): a header
@@ -136,14 +124,8 @@ TEST(ImageIo, RefusesMorePixelsThanTheFileCanHold) {
                                       1, 0, 24, 0, 0, 0, 0, 0, 8, 0, 0, 0,
                                       0x13, 0x0b, 0, 0, 0x13, 0x0b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
                                       10, 20, 30, 40, 50, 60, 0, 0};
-  try {
-    decode_image(bmp, "big.bmp");
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("big.bmp: not a readable image (8965x9476 is more than a 62-byte file"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_unreadable([&] { decode_image(bmp, "big.bmp"); },
+                    "big.bmp: not a readable image (8965x9476 is more than a 62-byte file");
 }
 
 // Found by tests/fuzz/image_fuzz.cpp (corpus/image/crash_jpeg_undefined_table.jpg): stb_image
@@ -155,14 +137,8 @@ TEST(ImageIo, RefusesJpegScansWithUndefinedHuffmanTables) {
       0xff, 0xc4, 0, 20, 0x00, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  // DHT: DC 0 only
       0xff, 0xda, 0, 8, 1, 1, 0x00, 0, 63, 0,                                 // SOS: DC 0 and AC 0
       0x00, 0xff, 0xd9};
-  try {
-    decode_image(jpeg, "tables.jpg");
-    ADD_FAILURE() << "no error";
-  } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find("tables.jpg: not a readable image (corrupt JPEG: a scan uses Huffman table AC 0"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_unreadable([&] { decode_image(jpeg, "tables.jpg"); },
+                    "tables.jpg: not a readable image (corrupt JPEG: a scan uses Huffman table AC 0");
 }
 
 TEST(ImageIo, ErrorsNameTheFile) {
