@@ -33,6 +33,7 @@ void gemm_k_next(inout GemmK q) {
   q.a_at += GEMM_M;
 }
 
+#define GEMM_A_FLOATS weight
 #define GEMM_A_ROW_STRIDE 1
 uint gemm_a_at(GemmK q) { return q.a_at; }
 float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }

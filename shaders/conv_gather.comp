@@ -39,6 +39,7 @@ void gemm_k_next(inout GemmK q) {
   if (wrap.x) q.channel_offset += conv_large_size();
 }
 
+#define GEMM_A_FLOATS weight
 #define GEMM_A_ROW_STRIDE GEMM_K
 uint gemm_a_at(GemmK q) { return q.k; }
 

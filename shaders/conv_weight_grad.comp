@@ -44,6 +44,7 @@ void gemm_k_next(inout GemmK q) {
   q.origin = conv_origin(q.position);
 }
 
+#define GEMM_A_FLOATS small
 #define GEMM_A_ROW_STRIDE conv_small_size()
 uint gemm_a_at(GemmK q) { return q.small_base; }
 

@@ -1,10 +1,11 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_ballot, binds A at binding 0 and defines GEMM_M, GEMM_N, GEMM_K, the
+// The including shader enables GL_KHR_shader_subgroup_ballot, binds A at binding 0 as a float array
+// named by GEMM_A_FLOATS and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
 //   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
 //   void gemm_k_next(inout GemmK q);        q of k to q of k + 1, without divisions
-//   uint gemm_a_at(GemmK q);  GEMM_A_ROW_STRIDE   A(m, k) is binding 0's float at gemm_a_at(q) + m * stride
+//   uint gemm_a_at(GemmK q);  GEMM_A_ROW_STRIDE   A(m, k) is GEMM_A_FLOATS[gemm_a_at(q) + m * stride]
 //   float gemm_b(GemmK k, GemmCol c);       B, zero outside the tensor
 //   bool gemm_col_valid(GemmCol c);
 //   uint gemm_c_index(uint m, GemmCol c);   where C(m, n) goes in binding GEMM_C_BINDING
@@ -31,7 +32,6 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
 
-layout(binding = 0) readonly buffer GemmA1 { float gemm_a1[]; };
 layout(binding = 0) readonly buffer GemmA4 { vec4 gemm_a4[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
@@ -68,7 +68,7 @@ void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
     for (uint kk = 0; kk < 4; ++kk) {
       const uint at = gemm_a_at(q[kk]);
       for (uint i = 0; i < 8; ++i)
-        a[i][kk] = k + kk < GEMM_K_END && m0 + i < GEMM_M ? gemm_a1[at + (m0 + i) * GEMM_A_ROW_STRIDE] : 0.0;
+        a[i][kk] = k + kk < GEMM_K_END && m0 + i < GEMM_M ? GEMM_A_FLOATS[at + (m0 + i) * GEMM_A_ROW_STRIDE] : 0.0;
     }
   }
 }
@@ -170,7 +170,7 @@ void gemm_tiled() {
       const bool in_k = k < GEMM_K_END;
       const GemmK q = gemm_k(k);
       const uint m = m0 + lm;
-      gemm_as[(lk + 4 * r) * 64 + lm] = in_k && m < GEMM_M ? gemm_a1[gemm_a_at(q) + m * GEMM_A_ROW_STRIDE] : 0.0;
+      gemm_as[(lk + 4 * r) * 64 + lm] = in_k && m < GEMM_M ? GEMM_A_FLOATS[gemm_a_at(q) + m * GEMM_A_ROW_STRIDE] : 0.0;
       gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(q, col) : 0.0;
     }
     barrier();
