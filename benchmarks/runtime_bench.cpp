@@ -147,22 +147,43 @@ BENCHMARK(BM_Download)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
 
 // What one non-uniform load and one FMA cost inside a kernel: 1024 workgroups of 8 lanes,
 // each lane reading 1024 vec4s at scattered indices of a 64 KiB buffer, from a storage
-// buffer (0) or a uniform buffer (1). GB_per_s counts the 16 bytes of every lane's load.
+// buffer (0), a uniform buffer (1) or a texel buffer (2, 4 fetches). GB_per_s counts the 16 bytes of every lane's load.
 void BM_Load(benchmark::State& state) {
   rt::Context& ctx = context();
   rt::KernelSpec spec;
   spec.workgroup = {8, 1, 1};
-  const rt::Kernel& k = ctx.kernel(state.range(0) ? ptn::bench_shaders::load_ubo : ptn::bench_shaders::load_ssbo, spec);
+  const int which = static_cast<int>(state.range(0));
+  const rt::Kernel& k = ctx.kernel(which == 2   ? ptn::bench_shaders::load_texel
+                                   : which == 1 ? ptn::bench_shaders::load_ubo
+                                                : ptn::bench_shaders::load_ssbo,
+                                   spec);
   rt::Buffer a = ctx.buffer(65536, rt::MemoryKind::Device, "a");
   rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
   ctx.upload(a, std::vector<float>(16384, 1.0f));
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
   const double total = timed_replays(graph, state);
-  state.SetLabel(state.range(0) ? "uniform buffer" : "storage buffer");
+  state.SetLabel(which == 2 ? "texel buffer" : which == 1 ? "uniform buffer" : "storage buffer");
   if (total > 0) state.counters["GB_per_s"] = 1024.0 * 8 * 1024 * 16 * state.iterations() / total * 1e-9;
 }
-BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Apply(repeated);
+BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Arg(2)->Apply(repeated);
+
+// The cost of sharing the GEMM's B values across the lanes (share_b.comp's modes).
+void BM_ShareB(benchmark::State& state) {
+  rt::Context& ctx = context();
+  rt::KernelSpec spec;
+  spec.workgroup = {8, 1, 1};
+  spec.constants = {{3, static_cast<std::uint32_t>(state.range(0))}};
+  const rt::Kernel& k = ctx.kernel(ptn::bench_shaders::share_b, spec);
+  rt::Buffer a = ctx.buffer(65536 + 64, rt::MemoryKind::Device, "a");
+  rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
+  ctx.upload(a, std::vector<float>(16384 + 16, 1.0f));
+  rt::Graph graph(ctx);
+  graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::in(a), rt::out(o)});
+  timed_replays(graph, state);
+  state.SetLabel(state.range(0) == 0 ? "broadcast" : state.range(0) == 1 ? "storage loads" : "texel fetches");
+}
+BENCHMARK(BM_ShareB)->Arg(0)->Arg(1)->Arg(2)->Apply(repeated);
 
 // FMAs from registers only: every lane updates an 8 x N tile of accumulators 1024 times,
 // the register-blocking shape of the GEMM kernels (N = 4, 8, 16). The ceiling for them.

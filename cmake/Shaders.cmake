@@ -1,6 +1,10 @@
 # Compiles GLSL compute shaders to SPIR-V at build time and embeds the words in a target.
 #
-#   ptn_embed_shaders(<target> NAMESPACE <c++ namespace> SOURCES a.comp b.comp ...)
+#   ptn_embed_shaders(<target> NAMESPACE <c++ namespace> SOURCES a.comp b.comp ...
+#                     [TEXEL_SOURCES c.comp ...])
+#
+# TEXEL_SOURCES are built twice: as <name> and, with PTN_TEXEL_INPUTS defined, as
+# <name>_texel, whose read-only inputs are texel buffers (shaders/inputs.glsl).
 #
 # Each shader is compiled by glslangValidator (with a depfile, so editing an
 # included header rebuilds it), checked with spirv-val, and turned into a .cpp
@@ -12,29 +16,39 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 set(PTN_SHADER_TARGET_ENV vulkan1.1 CACHE STRING "Vulkan target environment for shaders")
 set(PTN_SHADER_INCLUDE_DIR ${CMAKE_SOURCE_DIR}/shaders)
 
-function(ptn_embed_shaders target)
-  cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES" ${ARGN})
+# Adds the SPIR-V of `src` compiled as `name` (with `defines`) to `target`.
+function(ptn_compile_shader target src name defines)
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
-  file(MAKE_DIRECTORY ${out_dir})
+  get_filename_component(abs ${src} ABSOLUTE)
+  set(spv ${out_dir}/${name}.spv)
+  set(cpp ${out_dir}/${name}.spv.cpp)
+  add_custom_command(
+    OUTPUT ${spv} ${cpp}
+    COMMAND ${GLSLANG_VALIDATOR} -V --quiet --target-env ${PTN_SHADER_TARGET_ENV}
+            -I${PTN_SHADER_INCLUDE_DIR} ${defines} --depfile ${spv}.d -o ${spv} ${abs}
+    COMMAND ${SPIRV_VAL} --target-env ${PTN_SHADER_TARGET_ENV} ${spv}
+    COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DOUT=${cpp} -DNAME=${name}
+            -DNAMESPACE=${ARG_NAMESPACE} -P ${PTN_SHADERS_EMBED_SCRIPT}
+    DEPENDS ${abs} ${PTN_SHADERS_EMBED_SCRIPT}
+    DEPFILE ${spv}.d
+    COMMENT "SPIR-V ${name}"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${cpp})
+endfunction()
+
+function(ptn_embed_shaders target)
+  cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES;TEXEL_SOURCES" ${ARGN})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spirv)
   set(decls "")
-  foreach(src IN LISTS ARG_SOURCES)
-    get_filename_component(abs ${src} ABSOLUTE)
+  foreach(src IN LISTS ARG_SOURCES ARG_TEXEL_SOURCES)
     get_filename_component(name ${src} NAME_WE)
-    set(spv ${out_dir}/${name}.spv)
-    set(cpp ${out_dir}/${name}.spv.cpp)
-    add_custom_command(
-      OUTPUT ${spv} ${cpp}
-      COMMAND ${GLSLANG_VALIDATOR} -V --quiet --target-env ${PTN_SHADER_TARGET_ENV}
-              -I${PTN_SHADER_INCLUDE_DIR} --depfile ${spv}.d -o ${spv} ${abs}
-      COMMAND ${SPIRV_VAL} --target-env ${PTN_SHADER_TARGET_ENV} ${spv}
-      COMMAND ${CMAKE_COMMAND} -DSPV=${spv} -DOUT=${cpp} -DNAME=${name}
-              -DNAMESPACE=${ARG_NAMESPACE} -P ${PTN_SHADERS_EMBED_SCRIPT}
-      DEPENDS ${abs} ${PTN_SHADERS_EMBED_SCRIPT}
-      DEPFILE ${spv}.d
-      COMMENT "SPIR-V ${name}.comp"
-      VERBATIM)
-    target_sources(${target} PRIVATE ${cpp})
+    ptn_compile_shader(${target} ${src} ${name} "")
     string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name};\n")
+  endforeach()
+  foreach(src IN LISTS ARG_TEXEL_SOURCES)
+    get_filename_component(name ${src} NAME_WE)
+    ptn_compile_shader(${target} ${src} ${name}_texel -DPTN_TEXEL_INPUTS)
+    string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name}_texel;\n")
   endforeach()
   set(header ${CMAKE_CURRENT_BINARY_DIR}/include/${target}_shaders.h)
   file(CONFIGURE OUTPUT ${header} CONTENT

@@ -88,6 +88,8 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   lim.min_storage_buffer_offset_alignment = l.minStorageBufferOffsetAlignment;
   lim.max_uniform_buffer_range = l.maxUniformBufferRange;
   lim.min_uniform_buffer_offset_alignment = l.minUniformBufferOffsetAlignment;
+  lim.max_texel_buffer_elements = l.maxTexelBufferElements;
+  lim.min_texel_buffer_offset_alignment = l.minTexelBufferOffsetAlignment;
   lim.max_memory_allocation_count = l.maxMemoryAllocationCount;
   lim.max_memory_allocation_size = maint3.maxMemoryAllocationSize;
   lim.max_loop_iterations = llvmpipe ? 65535 : UINT32_MAX;

@@ -22,6 +22,24 @@ const char* access_name(Access a) {
 
 }  // namespace
 
+bool fits_texel_view(const Limits& limits, const BufferView& v) {
+  return v.size % 4 == 0 && v.size / 4 <= limits.max_texel_buffer_elements &&
+         v.offset % limits.min_texel_buffer_offset_alignment == 0;
+}
+
+namespace {
+
+void check_texel_view(const Limits& limits, const std::string& where, const BufferView& v) {
+  if (fits_texel_view(limits, v)) return;
+  throw Error(where + ": a texel-buffer view of " + std::to_string(v.size) + " bytes at offset " +
+              std::to_string(v.offset) + " needs a multiple of 4 bytes, at most " +
+              std::to_string(limits.max_texel_buffer_elements) + " floats (maxTexelBufferElements) and an offset " +
+              "that is a multiple of " + std::to_string(limits.min_texel_buffer_offset_alignment) +
+              " (minTexelBufferOffsetAlignment)");
+}
+
+}  // namespace
+
 Graph::Graph(Context& context, GraphOptions options) : context_(context), options_(options) {
   const DeviceInfo& info = context.info();
   if (info.timestamp_valid_bits == 0 || info.timestamp_period_ns <= 0) options_.profile = false;
@@ -43,6 +61,8 @@ void Graph::release() {
   if (fence_) vkDestroyFence(d, fence_, nullptr);
   if (queries_) vkDestroyQueryPool(d, queries_, nullptr);
   if (descriptor_pool_) vkDestroyDescriptorPool(d, descriptor_pool_, nullptr);
+  for (VkBufferView v : texel_views_) vkDestroyBufferView(d, v, nullptr);
+  texel_views_.clear();
   if (pool_) vkDestroyCommandPool(d, pool_, nullptr);
   fence_ = VK_NULL_HANDLE;
   queries_ = VK_NULL_HANDLE;
@@ -76,6 +96,10 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
     if (!ok)
       throw Error(where + ": passed as " + access_name(a.access) + " but the shader declares it " +
                   (declared == Access::Read ? "readonly" : declared == Access::Write ? "writeonly" : "read-write"));
+    if (b.texel) {
+      check_texel_view(limits, where, a.view);
+      continue;
+    }
     // Uniform and storage buffers have limits of their own (64 KiB is common for uniform ones).
     const char* kind = b.uniform ? "uniform" : "storage";
     const std::uint64_t range = b.uniform ? limits.max_uniform_buffer_range : limits.max_storage_buffer_range;
@@ -148,19 +172,20 @@ void Graph::record() {
   check(vkCreateFence(d, &fence_info, nullptr, &fence_), "vkCreateFence");
 
   // One descriptor set per launch, written once: replays reuse them.
-  std::uint32_t sets = 0, storage = 0, uniform = 0;
+  std::uint32_t sets = 0, storage = 0, uniform = 0, texel = 0;
   VkPipelineStageFlags all_stages = 0;
   for (const Node& n : nodes_) {
     all_stages |= stage_of(n.kind == Kind::Dispatch);
     if (n.kind != Kind::Dispatch) continue;
     ++sets;
-    for (const auto& b : n.kernel->interface().bindings) ++(b.uniform ? uniform : storage);
+    for (const auto& b : n.kernel->interface().bindings) ++(b.texel ? texel : b.uniform ? uniform : storage);
   }
   std::vector<VkDescriptorSet> descriptor_sets;
   if (sets) {
     std::vector<VkDescriptorPoolSize> sizes;
     if (storage) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage});
     if (uniform) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniform});
+    if (texel) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texel});
     VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dp.maxSets = sets;
     dp.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
@@ -179,17 +204,32 @@ void Graph::record() {
     ai.pSetLayouts = &layout;
     VkDescriptorSet set = VK_NULL_HANDLE;
     check(vkAllocateDescriptorSets(d, &ai, &set), "vkAllocateDescriptorSets");
-    std::vector<VkDescriptorBufferInfo> infos;
-    for (const Arg& a : n.args) infos.push_back({a.view.buffer->handle(), a.view.offset, a.view.size});
-    std::vector<VkWriteDescriptorSet> writes_;
     const auto& bindings = n.kernel->interface().bindings;
+    std::vector<VkDescriptorBufferInfo> infos;
+    std::vector<VkBufferView> views(n.args.size(), VK_NULL_HANDLE);
+    for (std::uint32_t i = 0; i < n.args.size(); ++i) {
+      const BufferView& v = n.args[i].view;
+      infos.push_back({v.buffer->handle(), v.offset, v.size});
+      if (!bindings[i].texel) continue;
+      VkBufferViewCreateInfo vi{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+      vi.buffer = v.buffer->handle();
+      vi.format = VK_FORMAT_R32_SFLOAT;
+      vi.offset = v.offset;
+      vi.range = v.size;
+      check(vkCreateBufferView(d, &vi, nullptr, &views[i]), "vkCreateBufferView");
+      texel_views_.push_back(views[i]);
+    }
+    std::vector<VkWriteDescriptorSet> writes_;
     for (std::uint32_t i = 0; i < infos.size(); ++i) {
       VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
       w.dstSet = set;
       w.dstBinding = i;
       w.descriptorCount = 1;
-      w.descriptorType = bindings[i].uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      w.pBufferInfo = &infos[i];
+      w.descriptorType = descriptor_type(bindings[i]);
+      if (bindings[i].texel)
+        w.pTexelBufferView = &views[i];
+      else
+        w.pBufferInfo = &infos[i];
       writes_.push_back(w);
     }
     vkUpdateDescriptorSets(d, static_cast<std::uint32_t>(writes_.size()), writes_.data(), 0, nullptr);

@@ -12,6 +12,7 @@
 #include "runtime/buffer.h"
 #include "runtime/hazards.h"
 #include "runtime/kernel.h"
+#include "runtime/limits.h"
 #include "runtime/vulkan.h"
 
 namespace ptn::rt {
@@ -26,6 +27,9 @@ struct Arg {
 inline Arg in(BufferView v) { return {v, Access::Read}; }
 inline Arg out(BufferView v) { return {v, Access::Write}; }
 inline Arg inout(BufferView v) { return {v, Access::ReadWrite}; }
+
+// Whether `v` may be bound as a texel buffer of floats (samplerBuffer) on a device with `limits`.
+bool fits_texel_view(const Limits& limits, const BufferView& v);
 
 // Work a node does, so that its profile can report GFLOP/s or GB/s.
 struct Work {
@@ -122,6 +126,7 @@ class Graph {
   VkCommandPool pool_ = VK_NULL_HANDLE;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  std::vector<VkBufferView> texel_views_;  // one per texel-buffer binding of every launch
   VkQueryPool queries_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   std::vector<NodeProfile> profile_;

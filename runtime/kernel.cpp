@@ -6,14 +6,18 @@
 
 namespace ptn::rt {
 
+VkDescriptorType descriptor_type(const BindingInfo& b) {
+  return b.texel ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                 : b.uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
 Kernel::Kernel(Context& context, const ShaderCode& code, KernelSpec spec)
     : device_(context.device()), name_(code.name), spec_(std::move(spec)), interface_(reflect(code.span(), name_)) {
   check_limits(context);
 
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   for (const auto& b : interface_.bindings)
-    bindings.push_back({b.binding, b.uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-                        VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    bindings.push_back({b.binding, descriptor_type(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set_info.bindingCount = static_cast<std::uint32_t>(bindings.size());
   set_info.pBindings = bindings.data();

@@ -27,6 +27,9 @@ struct KernelSpec {
   bool operator==(const KernelSpec&) const = default;
 };
 
+// The descriptor type of a binding the shader declares.
+VkDescriptorType descriptor_type(const BindingInfo& b);
+
 class Kernel {
  public:
   // Use Context::kernel(), which caches one Kernel per shader and specialization.

@@ -47,10 +47,11 @@ LimitOverrides LimitOverrides::parse(const std::string& text) {
     else if (key == "shared_memory") o.max_shared_memory = u32;
     else if (key == "storage_buffer_range") o.max_storage_buffer_range = v;
     else if (key == "loop_iterations") o.max_loop_iterations = u32;
+    else if (key == "texel_buffer_elements") o.max_texel_buffer_elements = v;
     else
       throw Error("limit override '" + key +
-                  "': unknown; use workgroup_count, invocations, shared_memory, storage_buffer_range or "
-                  "loop_iterations");
+                  "': unknown; use workgroup_count, invocations, shared_memory, storage_buffer_range, "
+                  "loop_iterations or texel_buffer_elements");
   }
   return o;
 }
@@ -62,6 +63,7 @@ Limits apply(Limits limits, const LimitOverrides& o) {
   lower(limits.max_shared_memory, o.max_shared_memory);
   lower(limits.max_storage_buffer_range, o.max_storage_buffer_range);
   lower(limits.max_loop_iterations, o.max_loop_iterations);
+  lower(limits.max_texel_buffer_elements, o.max_texel_buffer_elements);
   return limits;
 }
 

@@ -19,6 +19,8 @@ struct Limits {
   std::uint64_t min_storage_buffer_offset_alignment = 1;
   std::uint64_t max_uniform_buffer_range = 0;   // bytes one uniform-buffer descriptor may cover
   std::uint64_t min_uniform_buffer_offset_alignment = 1;
+  std::uint64_t max_texel_buffer_elements = 0;  // texels one texel-buffer view may cover
+  std::uint64_t min_texel_buffer_offset_alignment = 1;
   std::uint32_t max_memory_allocation_count = 0;
   std::uint64_t max_memory_allocation_size = 0;
   // Loop iterations one invocation may run in total: llvmpipe (lavapipe) silently
@@ -37,9 +39,10 @@ struct LimitOverrides {
   std::optional<std::uint32_t> max_shared_memory;
   std::optional<std::uint64_t> max_storage_buffer_range;
   std::optional<std::uint32_t> max_loop_iterations;
+  std::optional<std::uint64_t> max_texel_buffer_elements;
 
   // Parses "workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128"
-  // (and loop_iterations=N).
+  // (and loop_iterations=N, texel_buffer_elements=N).
   static LimitOverrides parse(const std::string& text);
 };
 

@@ -15,6 +15,7 @@ struct BindingInfo {
   std::uint32_t binding = 0;
   std::string name;       // the block's instance name, else its type name
   bool uniform = false;   // uniform block (else storage buffer)
+  bool texel = false;     // samplerBuffer: a read-only uniform texel buffer of 32-bit floats
   bool readable = true;   // false: declared writeonly
   bool writable = true;   // false: declared readonly
 };

@@ -7,8 +7,10 @@
 #include "kernel.glsl"
 #include "conv_common.glsl"
 
-layout(binding = 0) readonly buffer Weight { float weight[]; };
-layout(binding = 1) readonly buffer Small { float small[]; };
+#include "inputs.glsl"
+
+PTN_INPUT(0, weight);
+PTN_INPUT(1, small);
 
 #define GEMM_M (pc.p.large_c * conv_taps())
 #define GEMM_N (pc.p.batch * conv_small_size())
@@ -33,10 +35,10 @@ void gemm_k_next(inout GemmK q) {
   q.a_at += GEMM_M;
 }
 
-#define GEMM_A_FLOATS weight
+#define GEMM_A weight
 #define GEMM_A_ROW_STRIDE 1
 uint gemm_a_at(GemmK q) { return q.a_at; }
-float gemm_b(GemmK k, GemmCol c) { return c.valid ? small[c.small_base + k.offset] : 0.0; }
+float gemm_b(GemmK k, GemmCol c) { return c.valid ? PTN_READ(small, c.small_base + k.offset) : 0.0; }
 
 // The column buffer (or, direct, the large tensor), binding 2.
 #define GEMM_C_BINDING 2

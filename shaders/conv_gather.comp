@@ -6,8 +6,10 @@
 #include "kernel.glsl"
 #include "conv_common.glsl"
 
-layout(binding = 0) readonly buffer Weight { float weight[]; };
-layout(binding = 1) readonly buffer Large { float large[]; };
+#include "inputs.glsl"
+
+PTN_INPUT(0, weight);
+PTN_INPUT(1, large);
 layout(binding = 2) readonly buffer Bias { float bias[]; };
 
 #define GEMM_M pc.p.small_c
@@ -39,13 +41,13 @@ void gemm_k_next(inout GemmK q) {
   if (wrap.x) q.channel_offset += conv_large_size();
 }
 
-#define GEMM_A_FLOATS weight
+#define GEMM_A weight
 #define GEMM_A_ROW_STRIDE GEMM_K
 uint gemm_a_at(GemmK q) { return q.k; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(c.origin + k.tap);
-  return (c.valid && i >= 0) ? large[c.large_base + k.channel_offset + uint(i)] : 0.0;
+  return (c.valid && i >= 0) ? PTN_READ(large, c.large_base + k.channel_offset + uint(i)) : 0.0;
 }
 
 // out_small, binding 3.

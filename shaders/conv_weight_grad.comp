@@ -7,8 +7,10 @@
 #include "kernel.glsl"
 #include "conv_common.glsl"
 
-layout(binding = 0) readonly buffer Small { float small[]; };
-layout(binding = 1) readonly buffer Large { float large[]; };
+#include "inputs.glsl"
+
+PTN_INPUT(0, small);
+PTN_INPUT(1, large);
 
 #define GEMM_M pc.p.small_c
 #define GEMM_N (pc.p.large_c * conv_taps())
@@ -44,13 +46,13 @@ void gemm_k_next(inout GemmK q) {
   q.origin = conv_origin(q.position);
 }
 
-#define GEMM_A_FLOATS small
+#define GEMM_A small
 #define GEMM_A_ROW_STRIDE conv_small_size()
 uint gemm_a_at(GemmK q) { return q.small_base; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(k.origin + c.tap);
-  return (c.valid && i >= 0) ? large[k.large_base + c.channel_offset + uint(i)] : 0.0;
+  return (c.valid && i >= 0) ? PTN_READ(large, k.large_base + c.channel_offset + uint(i)) : 0.0;
 }
 
 // The weight gradient, binding 2.

@@ -1,11 +1,11 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_ballot, binds A at binding 0 as a float array
-// named by GEMM_A_FLOATS and defines GEMM_M, GEMM_N, GEMM_K, the
+// The including shader enables GL_KHR_shader_subgroup_ballot, declares A as an input
+// (inputs.glsl) whose name it defines as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
 //   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
 //   void gemm_k_next(inout GemmK q);        q of k to q of k + 1, without divisions
-//   uint gemm_a_at(GemmK q);  GEMM_A_ROW_STRIDE   A(m, k) is GEMM_A_FLOATS[gemm_a_at(q) + m * stride]
+//   uint gemm_a_at(GemmK q);  GEMM_A_ROW_STRIDE   A(m, k) is float gemm_a_at(q) + m * stride of GEMM_A
 //   float gemm_b(GemmK k, GemmCol c);       B, zero outside the tensor
 //   bool gemm_col_valid(GemmCol c);
 //   uint gemm_c_index(uint m, GemmCol c);   where C(m, n) goes in binding GEMM_C_BINDING
@@ -21,18 +21,19 @@
 // - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
 //   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns, so
 //   B's loads and index math are uniform and every loaded A value feeds 8 FMAs.
-//   A is read as vec4s where its layout allows (kGemmALayout), 4 k at a time.
+//   A is read 4 consecutive floats at a time where its layout allows (kGemmALayout).
 // - kGemmVariant 1, "tiled" (GPUs): 16x16 threads, 64x64 tiles staged through
 //   shared memory 16 k at a time, 4x4 outputs per thread.
 
 layout(constant_id = 3) const uint kGemmVariant = 0;
 layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 1024 for "tiled"
-// How the lanes variant reads A: 0 one float at a time; 1 vec4s along k (row
-// length GEMM_K and k range multiples of 4); 2 vec4s along m (GEMM_M a multiple of 4).
+// How the lanes variant reads A: 0 one float at a time; 1 runs of 4 along k (row
+// length GEMM_K and k range multiples of 4); 2 runs of 4 along m (GEMM_M a multiple of 4).
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
 
-layout(binding = 0) readonly buffer GemmA4 { vec4 gemm_a4[]; };
+float gemm_a_load(uint i) { return PTN_READ(GEMM_A, i); }
+vec4 gemm_a_load4(uint i) { return vec4(gemm_a_load(i), gemm_a_load(i + 1), gemm_a_load(i + 2), gemm_a_load(i + 3)); }
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
 
@@ -49,15 +50,15 @@ shared float gemm_bs[kGemmShared];  // [16 k][64 n]
 void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
   if (kGemmALayout == 1) {
     const uint at = gemm_a_at(q[0]);
-    for (uint i = 0; i < 8; ++i) a[i] = gemm_a4[(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE) / 4];
+    for (uint i = 0; i < 8; ++i) a[i] = gemm_a_load4(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE);
   } else if (kGemmALayout == 2) {
     const uint lo = min(m0, GEMM_M - 4), hi = min(m0 + 4, GEMM_M - 4);
     for (uint kk = 0; kk < 4; ++kk) {
       vec4 r0 = vec4(0.0), r1 = vec4(0.0);
       if (k + kk < GEMM_K_END) {
         const uint at = gemm_a_at(q[kk]);
-        r0 = gemm_a4[(at + lo) / 4];
-        r1 = gemm_a4[(at + hi) / 4];
+        r0 = gemm_a_load4(at + lo);
+        r1 = gemm_a_load4(at + hi);
       }
       for (uint i = 0; i < 4; ++i) {
         a[i][kk] = r0[i];
@@ -68,7 +69,7 @@ void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
     for (uint kk = 0; kk < 4; ++kk) {
       const uint at = gemm_a_at(q[kk]);
       for (uint i = 0; i < 8; ++i)
-        a[i][kk] = k + kk < GEMM_K_END && m0 + i < GEMM_M ? GEMM_A_FLOATS[at + (m0 + i) * GEMM_A_ROW_STRIDE] : 0.0;
+        a[i][kk] = k + kk < GEMM_K_END && m0 + i < GEMM_M ? gemm_a_load(at + (m0 + i) * GEMM_A_ROW_STRIDE) : 0.0;
     }
   }
 }
@@ -120,22 +121,27 @@ void gemm_lanes_tile(uint m0, uint n0) {
     }
   GemmK next = gemm_k(GEMM_K_BEGIN);
   for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; k += 4) {
+    // Past the end of the range q stays at the last k (its loads stay in bounds), A is zero
+    // and B is selected to zero: the 4 steps are straight-line code, with no branch whose
+    // merges would cost lavapipe a masked store of every accumulator at every step.
     GemmK q[4];
     for (uint kk = 0; kk < 4; ++kk) {
       q[kk] = next;
-      gemm_k_next(next);
+      if (k + kk + 1 < GEMM_K_END) gemm_k_next(next);
     }
     vec4 a[8];
     gemm_a_tile(m0, k, q, a);
     for (uint kk = 0; kk < 4; ++kk) {
-      if (k + kk >= GEMM_K_END) break;
-      const float mine_lo = gemm_b(q[kk], col_lo);
+      const bool in_k = k + kk < GEMM_K_END;
+      float mine_lo = gemm_b(q[kk], col_lo);
+      mine_lo = in_k ? mine_lo : 0.0;
       float b[8];
       GEMM_BROADCAST8(mine_lo, b)
       for (uint i = 0; i < 8; ++i)
         for (uint j = 0; j < 8; ++j) lo[i][j] = fma(a[i][kk], b[j], lo[i][j]);
       if (kGemmWide) {
-        const float mine_hi = gemm_b(q[kk], col_hi);
+        float mine_hi = gemm_b(q[kk], col_hi);
+        mine_hi = in_k ? mine_hi : 0.0;
         GEMM_BROADCAST8(mine_hi, b)
         for (uint i = 0; i < 8; ++i)
           for (uint j = 0; j < 8; ++j) hi[i][j] = fma(a[i][kk], b[j], hi[i][j]);
@@ -170,7 +176,7 @@ void gemm_tiled() {
       const bool in_k = k < GEMM_K_END;
       const GemmK q = gemm_k(k);
       const uint m = m0 + lm;
-      gemm_as[(lk + 4 * r) * 64 + lm] = in_k && m < GEMM_M ? GEMM_A_FLOATS[gemm_a_at(q) + m * GEMM_A_ROW_STRIDE] : 0.0;
+      gemm_as[(lk + 4 * r) * 64 + lm] = in_k && m < GEMM_M ? gemm_a_load(gemm_a_at(q) + m * GEMM_A_ROW_STRIDE) : 0.0;
       gemm_bs[(lk + 4 * r) * 64 + lm] = in_k ? gemm_b(q, col) : 0.0;
     }
     barrier();

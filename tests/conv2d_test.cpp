@@ -79,6 +79,12 @@ TEST_F(Conv2dTest, MatchesReferenceWithLanes) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Lanes);
 }
 
+// The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
+TEST_F(Conv2dTest, MatchesReferenceWithLanesFromStorageBuffers) {
+  lower_limits("texel_buffer_elements=1");
+  for (const Case& c : cases()) check_case(c, nn::GemmVariant::Lanes);
+}
+
 TEST_F(Conv2dTest, MatchesReferenceWithTiled) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Tiled);
 }

@@ -7,6 +7,7 @@
 #include "runtime/error.h"
 #include "runtime/spirv_reflect.h"
 #include "shaders/axpy.h"
+#include "shaders/conv.h"
 #include "vk_test.h"
 
 namespace ptn::test {
@@ -31,6 +32,22 @@ TEST(Reflect, FillAndReduceSumInterfaces) {
   const rt::ShaderInterface r = rt::reflect(shaders::reduce_sum.span(), "reduce_sum");
   EXPECT_TRUE(r.uses_subgroup_arithmetic);
   EXPECT_EQ(r.spec_ids.count(3), 1u);
+}
+
+// The two builds of a GEMM kernel differ only in how the inputs A and B are bound.
+TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
+  const rt::ShaderInterface s = rt::reflect(shaders::conv_gather.span(), "conv_gather");
+  const rt::ShaderInterface t = rt::reflect(shaders::conv_gather_texel.span(), "conv_gather_texel");
+  ASSERT_EQ(s.bindings.size(), 4u);
+  ASSERT_EQ(t.bindings.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_FALSE(s.bindings[i].texel);
+    EXPECT_EQ(t.bindings[i].texel, i < 2) << i;
+  }
+  EXPECT_EQ(t.bindings[0].name, "weight");
+  EXPECT_FALSE(t.bindings[0].writable);
+  EXPECT_TRUE(t.bindings[3].writable);
+  EXPECT_EQ(s.push_constant_size, t.push_constant_size);
 }
 
 TEST(Reflect, RejectsWordsThatAreNotSpirv) {
@@ -80,6 +97,25 @@ TEST_F(VkTest, LaunchesAreCheckedAgainstTheShader) {
   }
   EXPECT_NE(error_of([&] { nn::axpy(g, 1.0f, x, y, 65); }).find("axpy: x holds 64 floats, 65 needed"),
             std::string::npos);
+  EXPECT_EQ(g.node_count(), 0u);
+}
+
+TEST_F(VkTest, TexelBufferViewsAreCheckedAgainstTheDeviceLimits) {
+  lower_limits("texel_buffer_elements=16");
+  const rt::Kernel& k = ctx().kernel(shaders::conv_gather_texel);
+  rt::Buffer w = ctx().buffer(256, rt::MemoryKind::Device, "w"), y = ctx().buffer(256, rt::MemoryKind::Device, "y");
+  rt::Graph g(ctx());
+  const shader::ConvPush push{};
+  const std::string msg =
+      error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(w), rt::in(w.view(0, 64)), rt::in(w), rt::out(y)}, push); });
+  EXPECT_NE(msg.find("binding 0 (weight): a texel-buffer view of 256 bytes"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("at most 16 floats (maxTexelBufferElements)"), std::string::npos) << msg;
+  EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view()));
+  EXPECT_TRUE(rt::fits_texel_view(ctx().limits(), w.view(0, 64)));
+  EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view(0, 6)));
+  if (const auto align = ctx().limits().min_texel_buffer_offset_alignment; align >= 8) {
+    EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view(align / 2, 16)));
+  }
   EXPECT_EQ(g.node_count(), 0u);
 }
 

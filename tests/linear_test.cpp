@@ -52,6 +52,11 @@ class LinearTest : public VkTest {
 
 TEST_F(LinearTest, MatchesReferenceWithLanes) { check_all(nn::GemmVariant::Lanes); }
 TEST_F(LinearTest, MatchesReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
+// The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
+TEST_F(LinearTest, MatchesReferenceWithLanesFromStorageBuffers) {
+  lower_limits("texel_buffer_elements=1");
+  check_all(nn::GemmVariant::Lanes);
+}
 
 TEST(LinearReference, BackwardMatchesFiniteDifferences) {
   const nn::Shape xs{3, 5}, ws{4, 5};

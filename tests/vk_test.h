@@ -29,6 +29,14 @@ class VkTest : public ::testing::Test {
   }
 
   void SetUp() override { ctx_ = std::make_unique<rt::Context>(validated()); }
+
+  // Replaces the fixture's context by one with lowered limits (rt::LimitOverrides::parse).
+  void lower_limits(const char* text) {
+    expect_clean(*ctx_);
+    rt::ContextOptions o = validated();
+    o.limits = rt::LimitOverrides::parse(text);
+    ctx_ = std::make_unique<rt::Context>(o);
+  }
   void TearDown() override {
     if (ctx_) expect_clean(*ctx_);
   }
