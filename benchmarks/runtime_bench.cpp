@@ -183,7 +183,7 @@ void BM_ShareB(benchmark::State& state) {
   timed_replays(graph, state);
   state.SetLabel(state.range(0) == 0 ? "broadcast" : state.range(0) == 1 ? "storage loads" : "texel fetches");
 }
-BENCHMARK(BM_ShareB)->Arg(0)->Arg(1)->Arg(2)->Apply(repeated);
+BENCHMARK(BM_ShareB)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Apply(repeated);
 
 // FMAs from registers only: every lane updates an 8 x N tile of accumulators 1024 times,
 // the register-blocking shape of the GEMM kernels (N = 4, 8, 16). The ceiling for them.

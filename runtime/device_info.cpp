@@ -98,6 +98,8 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   lim.max_subgroup_size = info.subgroup_size_control ? sizectl.maxSubgroupSize : subgroup.subgroupSize;
   info.subgroup_arithmetic = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                              (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
+  info.subgroup_shuffle = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                          (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT);
   info.timestamp_period_ns = l.timestampPeriod;
 
   // The compute queue: prefer a family without graphics (async compute), else any with compute.
@@ -134,7 +136,8 @@ std::string describe(const DeviceInfo& info) {
     << format_bytes(static_cast<double>(l.max_storage_buffer_range)) << ", push constants " << l.max_push_constants
     << " B\n"
     << "   subgroup size " << l.subgroup_size << " (" << l.min_subgroup_size << ".." << l.max_subgroup_size << ")"
-    << (info.subgroup_arithmetic ? ", arithmetic" : ", no arithmetic") << ", timestamps "
+    << (info.subgroup_arithmetic ? ", arithmetic" : ", no arithmetic")
+    << (info.subgroup_shuffle ? ", shuffle" : ", no shuffle") << ", timestamps "
     << (info.timestamp_valid_bits ? std::to_string(info.timestamp_period_ns) + " ns/tick" : std::string("none"))
     << "\n   memory:";
   for (const auto& h : info.heaps)

@@ -26,6 +26,7 @@ struct DeviceInfo {
   std::uint32_t timestamp_valid_bits = 0;  // 0: the compute queue cannot time nodes
   float timestamp_period_ns = 0.0f;
   bool subgroup_arithmetic = false;     // compute stage supports subgroupAdd and friends
+  bool subgroup_shuffle = false;        // compute stage supports subgroupShuffle
   bool subgroup_size_control = false;
   bool portability_subset = false;      // VK_KHR_portability_subset (MoltenVK) must be enabled
   Limits limits;

@@ -18,7 +18,7 @@ enum : std::uint32_t {
   DecSpecId = 1, DecBlock = 2, DecBufferBlock = 3, DecArrayStride = 6, DecNonWritable = 24, DecNonReadable = 25,
   DecBinding = 33, DecDescriptorSet = 34, DecOffset = 35,
   StorageUniformConstant = 0, StorageUniform = 2, StoragePushConstant = 9, StorageBuffer = 12,
-  ModeLocalSize = 17, kDimBuffer = 5, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63,
+  ModeLocalSize = 17, kDimBuffer = 5, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
 };
 
 struct Type {
@@ -120,6 +120,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
         break;
       case OpCapability:
         if (at(0) == CapGroupNonUniformArithmetic) out.uses_subgroup_arithmetic = true;
+        if (at(0) == CapGroupNonUniformShuffle) out.uses_subgroup_shuffle = true;
         break;
       case OpTypeInt: case OpTypeFloat: case OpTypeVector: case OpTypeArray:
       case OpTypeRuntimeArray: case OpTypeStruct: case OpTypePointer: case OpTypeImage: case OpTypeSampledImage:

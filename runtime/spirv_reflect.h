@@ -26,6 +26,7 @@ struct ShaderInterface {
   std::array<std::uint32_t, 3> local_size{1, 1, 1};  // the literal (default) workgroup size
   std::set<std::uint32_t> spec_ids;            // SpecId decorations present
   bool uses_subgroup_arithmetic = false;
+  bool uses_subgroup_shuffle = false;
 };
 
 // Throws Error (naming `shader_name`) when the words are not a compute shader it can read.

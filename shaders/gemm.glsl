@@ -1,5 +1,5 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_ballot, declares A as an input
+// The including shader enables GL_KHR_shader_subgroup_shuffle, declares A as an input
 // (inputs.glsl) whose name it defines as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
@@ -75,12 +75,13 @@ void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
 }
 
 // B(k, n0 + j) for j < 8, uniform: lane j computes and loads its column's value
-// (so the index math runs once, vectorised across lanes), then every lane
-// receives all 8 by broadcast. Needs 8 lanes or more per subgroup.
-#define GEMM_BROADCAST8(v, b) \
-  b[0] = subgroupBroadcast(v, 0); b[1] = subgroupBroadcast(v, 1); b[2] = subgroupBroadcast(v, 2); \
-  b[3] = subgroupBroadcast(v, 3); b[4] = subgroupBroadcast(v, 4); b[5] = subgroupBroadcast(v, 5); \
-  b[6] = subgroupBroadcast(v, 6); b[7] = subgroupBroadcast(v, 7);
+// (so the index math runs once, vectorised across lanes), then every lane receives
+// all 8 by shuffles. Needs 8 lanes or more per subgroup. Not subgroupBroadcast:
+// lavapipe runs each one as a loop over the lanes for the first active one, 3x the
+// time of a shuffle (BM_ShareB), and they were the largest cost left in the GEMMs.
+void gemm_share8(float v, out float b[8]) {
+  for (uint j = 0; j < 8; ++j) b[j] = subgroupShuffle(v, j);
+}
 
 // Stores an 8 x 8 block of C at rows m0.., columns n0..: vec4s where the 8 columns
 // of a row are 8 aligned consecutive floats.
@@ -136,13 +137,13 @@ void gemm_lanes_tile(uint m0, uint n0) {
       float mine_lo = gemm_b(q[kk], col_lo);
       mine_lo = in_k ? mine_lo : 0.0;
       float b[8];
-      GEMM_BROADCAST8(mine_lo, b)
+      gemm_share8(mine_lo, b);
       for (uint i = 0; i < 8; ++i)
         for (uint j = 0; j < 8; ++j) lo[i][j] = fma(a[i][kk], b[j], lo[i][j]);
       if (kGemmWide) {
         float mine_hi = gemm_b(q[kk], col_hi);
         mine_hi = in_k ? mine_hi : 0.0;
-        GEMM_BROADCAST8(mine_hi, b)
+        gemm_share8(mine_hi, b);
         for (uint i = 0; i < 8; ++i)
           for (uint j = 0; j < 8; ++j) hi[i][j] = fma(a[i][kk], b[j], hi[i][j]);
       }

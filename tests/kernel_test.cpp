@@ -48,6 +48,8 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
   EXPECT_FALSE(t.bindings[0].writable);
   EXPECT_TRUE(t.bindings[3].writable);
   EXPECT_EQ(s.push_constant_size, t.push_constant_size);
+  EXPECT_TRUE(t.uses_subgroup_shuffle);  // B is shared across the lanes
+  EXPECT_FALSE(t.uses_subgroup_arithmetic);
 }
 
 TEST(Reflect, RejectsWordsThatAreNotSpirv) {

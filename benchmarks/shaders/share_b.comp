@@ -1,6 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_shuffle : require
 // Ways for 8 lanes to get the same 8 floats, as the GEMM's B operand (BM_ShareB), 1024 times:
 // kMode 0: each lane loads one from a storage buffer, subgroupBroadcast shares them;
 // 1: every lane loads all 8 from a storage buffer; 2: every lane fetches all 8 from a texel buffer.
@@ -20,6 +21,9 @@ void main() {
       const float v = a[base + lane];
       b[0] = subgroupBroadcast(v, 0); b[1] = subgroupBroadcast(v, 1); b[2] = subgroupBroadcast(v, 2); b[3] = subgroupBroadcast(v, 3);
       b[4] = subgroupBroadcast(v, 4); b[5] = subgroupBroadcast(v, 5); b[6] = subgroupBroadcast(v, 6); b[7] = subgroupBroadcast(v, 7);
+    } else if (kMode == 3) {
+      const float v = a[base + lane];
+      for (uint j = 0; j < 8; ++j) b[j] = subgroupShuffle(v, j);
     } else if (kMode == 1) {
       for (uint j = 0; j < 8; ++j) b[j] = a[base + j];
     } else {
