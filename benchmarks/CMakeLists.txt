@@ -6,7 +6,7 @@ add_executable(ptn-bench-runtime runtime_bench.cpp)
 ptn_embed_shaders(ptn-bench-runtime NAMESPACE ptn::bench_shaders SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/empty.comp
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ssbo.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ubo.comp
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_texel.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/share_b.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_texel.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_texel4.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/share_b.comp
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fma_tile.comp)
 target_link_libraries(ptn-bench-runtime PRIVATE ptn_nn benchmark::benchmark ptn_warnings)
 

@@ -153,7 +153,8 @@ void BM_Load(benchmark::State& state) {
   rt::KernelSpec spec;
   spec.workgroup = {8, 1, 1};
   const int which = static_cast<int>(state.range(0));
-  const rt::Kernel& k = ctx.kernel(which == 2   ? ptn::bench_shaders::load_texel
+  const rt::Kernel& k = ctx.kernel(which == 3   ? ptn::bench_shaders::load_texel4
+                                   : which == 2 ? ptn::bench_shaders::load_texel
                                    : which == 1 ? ptn::bench_shaders::load_ubo
                                                 : ptn::bench_shaders::load_ssbo,
                                    spec);
@@ -163,10 +164,10 @@ void BM_Load(benchmark::State& state) {
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
   const double total = timed_replays(graph, state);
-  state.SetLabel(which == 2 ? "texel buffer" : which == 1 ? "uniform buffer" : "storage buffer");
+  state.SetLabel(which == 3 ? "rgba32f image buffer" : which == 2 ? "texel buffer" : which == 1 ? "uniform buffer" : "storage buffer");
   if (total > 0) state.counters["GB_per_s"] = 1024.0 * 8 * 1024 * 16 * state.iterations() / total * 1e-9;
 }
-BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Arg(2)->Apply(repeated);
+BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Apply(repeated);
 
 // The cost of sharing the GEMM's B values across the lanes (share_b.comp's modes).
 void BM_ShareB(benchmark::State& state) {

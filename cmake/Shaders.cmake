@@ -3,8 +3,9 @@
 #   ptn_embed_shaders(<target> NAMESPACE <c++ namespace> SOURCES a.comp b.comp ...
 #                     [TEXEL_SOURCES c.comp ...])
 #
-# TEXEL_SOURCES are built twice: as <name> and, with PTN_TEXEL_INPUTS defined, as
-# <name>_texel, whose read-only inputs are texel buffers (shaders/inputs.glsl).
+# TEXEL_SOURCES are built three times: as <name>; with PTN_TEXEL_INPUTS defined, as
+# <name>_texel, whose read-only inputs are texel buffers; and with PTN_TEXEL_A4 too, as
+# <name>_texel4, whose GEMM operand A has 4 floats a texel (shaders/inputs.glsl).
 #
 # Each shader is compiled by glslangValidator (with a depfile, so editing an
 # included header rebuilds it), checked with spirv-val, and turned into a .cpp
@@ -48,7 +49,9 @@ function(ptn_embed_shaders target)
   foreach(src IN LISTS ARG_TEXEL_SOURCES)
     get_filename_component(name ${src} NAME_WE)
     ptn_compile_shader(${target} ${src} ${name}_texel -DPTN_TEXEL_INPUTS)
+    ptn_compile_shader(${target} ${src} ${name}_texel4 "-DPTN_TEXEL_INPUTS;-DPTN_TEXEL_A4")
     string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name}_texel;\n")
+    string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name}_texel4;\n")
   endforeach()
   set(header ${CMAKE_CURRENT_BINARY_DIR}/include/${target}_shaders.h)
   file(CONFIGURE OUTPUT ${header} CONTENT

@@ -44,13 +44,22 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
   return spec;
 }
 
-// The build of a GEMM kernel to run: the lanes variant reads its inputs A and B as texel
-// buffers where they fit (lavapipe gathers texel fetches but loops over the lanes for
-// storage-buffer loads: up to 2x faster), the tiled variant as storage buffers.
-const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, const rt::ShaderCode& storage,
-                                const rt::ShaderCode& texel, rt::BufferView a, rt::BufferView b) {
-  const bool fits = rt::fits_texel_view(ctx.limits(), a) && rt::fits_texel_view(ctx.limits(), b);
-  return v == GemmVariant::Lanes && fits ? texel : storage;
+// The three builds of a GEMM kernel (shaders/inputs.glsl).
+struct GemmBuilds {
+  const rt::ShaderCode& storage;
+  const rt::ShaderCode& texel;   // inputs as r32f texel buffers
+  const rt::ShaderCode& texel4;  // and A as rgba32f texels
+};
+
+// The build to run: the lanes variant reads its inputs as texel buffers where they fit,
+// A 4 floats a texel where it is read in runs of 4 (lavapipe loads texels without its
+// loop over the lanes: 1.2-2x), the tiled variant as storage buffers.
+const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout layout, const GemmBuilds& builds,
+                                rt::BufferView a, rt::BufferView b) {
+  const rt::Limits& l = ctx.limits();
+  if (v != GemmVariant::Lanes || !rt::fits_texel_view(l, b)) return builds.storage;
+  if (layout != kAScalar && rt::fits_texel_view(l, a, 4)) return builds.texel4;
+  return rt::fits_texel_view(l, a) ? builds.texel : builds.storage;
 }
 
 // 8-column tiles per workgroup of the lanes variant: about 2048 k per workgroup, since
@@ -134,7 +143,9 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   // A = weight [small_c][large_c * taps], contiguous along k.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongK : kAScalar;
   const rt::Kernel& k =
-      g.context().kernel(gemm_code(g.context(), v, shaders::conv_gather, shaders::conv_gather_texel, weight, large),
+      g.context().kernel(gemm_code(g.context(), v, layout,
+                                   {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
+                                   weight, large),
                          gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
@@ -153,7 +164,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
   const rt::Kernel& gemm =
-      ctx.kernel(gemm_code(ctx, v, shaders::conv_col, shaders::conv_col_texel, weight, small), gemm_spec(ctx, v, layout, n));
+      ctx.kernel(gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small), gemm_spec(ctx, v, layout, n));
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
@@ -201,7 +212,9 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   const std::uint64_t S = geo.small_size();
   const ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
   const rt::Kernel& k = g.context().kernel(
-      gemm_code(g.context(), v, shaders::conv_weight_grad, shaders::conv_weight_grad_texel, small, large),
+      gemm_code(g.context(), v, layout,
+                {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4},
+                small, large),
       gemm_spec(g.context(), v, layout, geo.large_c * geo.taps()));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),

@@ -22,19 +22,22 @@ const char* access_name(Access a) {
 
 }  // namespace
 
-bool fits_texel_view(const Limits& limits, const BufferView& v) {
-  return v.size % 4 == 0 && v.size / 4 <= limits.max_texel_buffer_elements &&
-         v.offset % limits.min_texel_buffer_offset_alignment == 0;
+bool fits_texel_view(const Limits& limits, const BufferView& v, std::uint32_t floats_per_texel) {
+  const std::uint64_t texel = 4ull * floats_per_texel;
+  return v.size % texel == 0 && v.size / texel <= limits.max_texel_buffer_elements &&
+         v.offset % std::max<std::uint64_t>(limits.min_texel_buffer_offset_alignment, texel) == 0;
 }
 
 namespace {
 
-void check_texel_view(const Limits& limits, const std::string& where, const BufferView& v) {
-  if (fits_texel_view(limits, v)) return;
+void check_texel_view(const Limits& limits, const std::string& where, const BufferView& v, std::uint32_t floats) {
+  if (fits_texel_view(limits, v, floats)) return;
+  const std::uint64_t texel = 4ull * floats;
   throw Error(where + ": a texel-buffer view of " + std::to_string(v.size) + " bytes at offset " +
-              std::to_string(v.offset) + " needs a multiple of 4 bytes, at most " +
-              std::to_string(limits.max_texel_buffer_elements) + " floats (maxTexelBufferElements) and an offset " +
-              "that is a multiple of " + std::to_string(limits.min_texel_buffer_offset_alignment) +
+              std::to_string(v.offset) + " needs a multiple of " + std::to_string(texel) + " bytes, at most " +
+              std::to_string(limits.max_texel_buffer_elements) + " texels of " + std::to_string(texel) +
+              " bytes (maxTexelBufferElements) and an offset that is a multiple of " +
+              std::to_string(std::max<std::uint64_t>(limits.min_texel_buffer_offset_alignment, texel)) +
               " (minTexelBufferOffsetAlignment)");
 }
 
@@ -96,8 +99,8 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
     if (!ok)
       throw Error(where + ": passed as " + access_name(a.access) + " but the shader declares it " +
                   (declared == Access::Read ? "readonly" : declared == Access::Write ? "writeonly" : "read-write"));
-    if (b.texel) {
-      check_texel_view(limits, where, a.view);
+    if (b.texel_floats) {
+      check_texel_view(limits, where, a.view, b.texel_floats);
       continue;
     }
     // Uniform and storage buffers have limits of their own (64 KiB is common for uniform ones).
@@ -178,14 +181,15 @@ void Graph::record() {
     all_stages |= stage_of(n.kind == Kind::Dispatch);
     if (n.kind != Kind::Dispatch) continue;
     ++sets;
-    for (const auto& b : n.kernel->interface().bindings) ++(b.texel ? texel : b.uniform ? uniform : storage);
+    for (const auto& b : n.kernel->interface().bindings)
+      ++(b.texel_floats ? texel : b.uniform ? uniform : storage);
   }
   std::vector<VkDescriptorSet> descriptor_sets;
   if (sets) {
     std::vector<VkDescriptorPoolSize> sizes;
     if (storage) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage});
     if (uniform) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniform});
-    if (texel) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texel});
+    if (texel) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, texel});
     VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     dp.maxSets = sets;
     dp.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
@@ -210,10 +214,10 @@ void Graph::record() {
     for (std::uint32_t i = 0; i < n.args.size(); ++i) {
       const BufferView& v = n.args[i].view;
       infos.push_back({v.buffer->handle(), v.offset, v.size});
-      if (!bindings[i].texel) continue;
+      if (!bindings[i].texel_floats) continue;
       VkBufferViewCreateInfo vi{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
       vi.buffer = v.buffer->handle();
-      vi.format = VK_FORMAT_R32_SFLOAT;
+      vi.format = bindings[i].texel_floats == 4 ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32_SFLOAT;
       vi.offset = v.offset;
       vi.range = v.size;
       check(vkCreateBufferView(d, &vi, nullptr, &views[i]), "vkCreateBufferView");
@@ -226,7 +230,7 @@ void Graph::record() {
       w.dstBinding = i;
       w.descriptorCount = 1;
       w.descriptorType = descriptor_type(bindings[i]);
-      if (bindings[i].texel)
+      if (bindings[i].texel_floats)
         w.pTexelBufferView = &views[i];
       else
         w.pBufferInfo = &infos[i];

@@ -28,8 +28,8 @@ inline Arg in(BufferView v) { return {v, Access::Read}; }
 inline Arg out(BufferView v) { return {v, Access::Write}; }
 inline Arg inout(BufferView v) { return {v, Access::ReadWrite}; }
 
-// Whether `v` may be bound as a texel buffer of floats (samplerBuffer) on a device with `limits`.
-bool fits_texel_view(const Limits& limits, const BufferView& v);
+// Whether `v` may be bound as a texel buffer of 1 or 4 floats per texel on a device with `limits`.
+bool fits_texel_view(const Limits& limits, const BufferView& v, std::uint32_t floats_per_texel = 1);
 
 // Work a node does, so that its profile can report GFLOP/s or GB/s.
 struct Work {

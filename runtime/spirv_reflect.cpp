@@ -13,12 +13,12 @@ namespace {
 enum : std::uint32_t {
   kMagic = 0x07230203,
   OpName = 5, OpEntryPoint = 15, OpExecutionMode = 16, OpCapability = 17, OpTypeInt = 21, OpTypeFloat = 22,
-  OpTypeVector = 23, OpTypeImage = 25, OpTypeSampledImage = 27, OpTypeArray = 28, OpTypeRuntimeArray = 29, OpTypeStruct = 30, OpTypePointer = 32,
+  OpTypeVector = 23, OpTypeImage = 25, OpTypeArray = 28, OpTypeRuntimeArray = 29, OpTypeStruct = 30, OpTypePointer = 32,
   OpConstant = 43, OpVariable = 59, OpDecorate = 71, OpMemberDecorate = 72,
   DecSpecId = 1, DecBlock = 2, DecBufferBlock = 3, DecArrayStride = 6, DecNonWritable = 24, DecNonReadable = 25,
   DecBinding = 33, DecDescriptorSet = 34, DecOffset = 35,
   StorageUniformConstant = 0, StorageUniform = 2, StoragePushConstant = 9, StorageBuffer = 12,
-  ModeLocalSize = 17, kDimBuffer = 5, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
+  ModeLocalSize = 17, kDimBuffer = 5, kFormatRgba32f = 1, kFormatR32f = 3, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
 };
 
 struct Type {
@@ -123,7 +123,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
         if (at(0) == CapGroupNonUniformShuffle) out.uses_subgroup_shuffle = true;
         break;
       case OpTypeInt: case OpTypeFloat: case OpTypeVector: case OpTypeArray:
-      case OpTypeRuntimeArray: case OpTypeStruct: case OpTypePointer: case OpTypeImage: case OpTypeSampledImage:
+      case OpTypeRuntimeArray: case OpTypeStruct: case OpTypePointer: case OpTypeImage:
         m.types[at(0)] = Type{op, {arg.begin() + 1, arg.end()}};
         break;
       case OpConstant: m.constants[at(1)] = at(2); break;
@@ -147,14 +147,17 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     if (ptr == m.types.end() || ptr->second.op != OpTypePointer || ptr->second.operands.size() < 2)
       throw fail("variable %" + std::to_string(v.id) + " has no pointer type");
     const std::uint32_t block = ptr->second.operands[1];
+    std::uint32_t texel_floats = 0;
     if (v.storage == StorageUniformConstant) {
-      // Only samplerBuffer (a sampled image of Dim Buffer) is a binding this runtime knows.
-      auto t = m.types.find(block);
-      const bool sampled = t != m.types.end() && t->second.op == OpTypeSampledImage && !t->second.operands.empty();
-      auto image = sampled ? m.types.find(t->second.operands[0]) : m.types.end();
-      if (image == m.types.end() || image->second.op != OpTypeImage || image->second.operands.size() < 2 ||
-          image->second.operands[1] != kDimBuffer)
-        throw fail("variable %" + std::to_string(v.id) + ": only samplerBuffer is supported among opaque types");
+      // A readonly imageBuffer declared r32f or rgba32f is the one opaque binding this runtime knows.
+      auto image = m.types.find(block);
+      const bool buffer_image = image != m.types.end() && image->second.op == OpTypeImage &&
+                                image->second.operands.size() >= 7 && image->second.operands[1] == kDimBuffer;
+      const std::uint32_t format = buffer_image ? image->second.operands[6] : 0;
+      texel_floats = format == kFormatRgba32f ? 4 : format == kFormatR32f ? 1 : 0;
+      if (!texel_floats)
+        throw fail("variable %" + std::to_string(v.id) +
+                   ": the only opaque type supported is imageBuffer, declared r32f or rgba32f");
     }
     if (v.storage == StoragePushConstant) {
       auto size = type_size(m, block);
@@ -172,8 +175,10 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     b.name = !var_name.empty() && var_name[0] != '_' ? var_name : m.names[block];
     const bool buffer_block = m.decorations[block].count(DecBufferBlock) > 0;
     b.uniform = v.storage == StorageUniform && !buffer_block;
-    b.texel = v.storage == StorageUniformConstant;
-    b.writable = !b.uniform && !b.texel && !decs.count(DecNonWritable) && !all_members_have(m, block, DecNonWritable);
+    b.texel_floats = texel_floats;
+    b.writable = !b.uniform && !decs.count(DecNonWritable) && !all_members_have(m, block, DecNonWritable);
+    if (b.texel_floats && b.writable)
+      throw fail("binding " + std::to_string(b.binding) + ": an imageBuffer must be declared readonly");
     b.readable = !decs.count(DecNonReadable) && !all_members_have(m, block, DecNonReadable);
     out.bindings.push_back(b);
   }
@@ -186,7 +191,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
       continue;
     }
     BindingInfo& first = merged.back();
-    if (first.uniform != b.uniform || first.texel != b.texel) throw fail("binding " + std::to_string(b.binding) + " is both uniform and storage");
+    if (first.uniform != b.uniform || first.texel_floats != b.texel_floats) throw fail("binding " + std::to_string(b.binding) + " is both uniform and storage");
     first.readable = first.readable || b.readable;
     first.writable = first.writable || b.writable;
   }

@@ -9,7 +9,7 @@
 
 #include "inputs.glsl"
 
-PTN_INPUT(0, weight);
+PTN_INPUT_A(0, weight);
 PTN_INPUT(1, small);
 
 #define GEMM_M (pc.p.large_c * conv_taps())

@@ -8,7 +8,7 @@
 
 #include "inputs.glsl"
 
-PTN_INPUT(0, weight);
+PTN_INPUT_A(0, weight);
 PTN_INPUT(1, large);
 layout(binding = 2) readonly buffer Bias { float bias[]; };
 

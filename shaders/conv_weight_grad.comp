@@ -9,7 +9,7 @@
 
 #include "inputs.glsl"
 
-PTN_INPUT(0, small);
+PTN_INPUT_A(0, small);
 PTN_INPUT(1, large);
 
 #define GEMM_M pc.p.small_c

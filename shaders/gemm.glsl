@@ -1,6 +1,6 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_shuffle, declares A as an input
-// (inputs.glsl) whose name it defines as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
+// The including shader enables GL_KHR_shader_subgroup_shuffle, declares A with
+// PTN_INPUT_A (inputs.glsl) and its name as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
 //   GemmCol gemm_col(uint n);  GemmK gemm_k(uint k);
@@ -32,8 +32,14 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
 
+// A(i) and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
+#ifdef PTN_TEXEL_A4
+vec4 gemm_a_load4(uint i) { return PTN_READ4(GEMM_A, i / 4); }
+float gemm_a_load(uint i) { return gemm_a_load4(i & ~3u)[i % 4]; }
+#else
 float gemm_a_load(uint i) { return PTN_READ(GEMM_A, i); }
 vec4 gemm_a_load4(uint i) { return vec4(gemm_a_load(i), gemm_a_load(i + 1), gemm_a_load(i + 2), gemm_a_load(i + 3)); }
+#endif
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
 

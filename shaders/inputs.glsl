@@ -1,15 +1,24 @@
 // Read-only float inputs of the GEMM kernels, bound as storage buffers or, built with
-// PTN_TEXEL_INPUTS (the <name>_texel SPIR-V), as uniform texel buffers (R32_SFLOAT):
-//   PTN_INPUT(binding, name);   declares input `name`
-//   PTN_READ(name, i)           its float i
-// Why both: lavapipe turns each storage-buffer load into a loop over the lanes, one
-// masked load at a time, and a texel fetch into a gather, which made the convolutions
-// up to 2x faster (docs/benchmarks.md). Texel buffers hold at most maxTexelBufferElements
-// (65536 on some devices), so the storage-buffer build stays for larger inputs.
+// PTN_TEXEL_INPUTS (the <name>_texel and <name>_texel4 SPIR-V), as readonly storage texel
+// buffers (imageBuffer):
+//   PTN_INPUT(binding, name);   declares input `name`, read with PTN_READ(name, i), float i
+//   PTN_INPUT_A(binding, name); the GEMM's A: with PTN_TEXEL_A4 (<name>_texel4) rgba32f
+//                               texels, read with PTN_READ4(name, t), floats 4t .. 4t + 3
+// Why: lavapipe turns each storage-buffer load into a loop over the lanes, one masked
+// load at a time, a texel load into a gather, and an rgba32f texel load into 8 loads of
+// 16 bytes and a transpose: 4.6x a storage vec4 (BM_Load). Texel buffers hold at most
+// maxTexelBufferElements (65536 on some devices), so the storage-buffer build stays.
 #ifdef PTN_TEXEL_INPUTS
-#define PTN_INPUT(b, name) layout(binding = b) uniform samplerBuffer name
-#define PTN_READ(name, i) texelFetch(name, int(i)).r
+#define PTN_INPUT(b, name) layout(binding = b, r32f) uniform readonly imageBuffer name
+#define PTN_READ(name, i) imageLoad(name, int(i)).r
+#ifdef PTN_TEXEL_A4
+#define PTN_INPUT_A(b, name) layout(binding = b, rgba32f) uniform readonly imageBuffer name
+#define PTN_READ4(name, t) imageLoad(name, int(t))
+#else
+#define PTN_INPUT_A(b, name) PTN_INPUT(b, name)
+#endif
 #else
 #define PTN_INPUT(b, name) layout(binding = b) readonly buffer Input##b { float name[]; }
 #define PTN_READ(name, i) name[i]
+#define PTN_INPUT_A(b, name) PTN_INPUT(b, name)
 #endif

@@ -41,9 +41,12 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
   ASSERT_EQ(s.bindings.size(), 4u);
   ASSERT_EQ(t.bindings.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_FALSE(s.bindings[i].texel);
-    EXPECT_EQ(t.bindings[i].texel, i < 2) << i;
+    EXPECT_EQ(s.bindings[i].texel_floats, 0u);
+    EXPECT_EQ(t.bindings[i].texel_floats, i < 2 ? 1u : 0u) << i;
   }
+  const rt::ShaderInterface t4 = rt::reflect(shaders::conv_gather_texel4.span(), "conv_gather_texel4");
+  EXPECT_EQ(t4.bindings[0].texel_floats, 4u);
+  EXPECT_EQ(t4.bindings[1].texel_floats, 1u);
   EXPECT_EQ(t.bindings[0].name, "weight");
   EXPECT_FALSE(t.bindings[0].writable);
   EXPECT_TRUE(t.bindings[3].writable);
@@ -111,7 +114,7 @@ TEST_F(VkTest, TexelBufferViewsAreCheckedAgainstTheDeviceLimits) {
   const std::string msg =
       error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(w), rt::in(w.view(0, 64)), rt::in(w), rt::out(y)}, push); });
   EXPECT_NE(msg.find("binding 0 (weight): a texel-buffer view of 256 bytes"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("at most 16 floats (maxTexelBufferElements)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("at most 16 texels of 4 bytes (maxTexelBufferElements)"), std::string::npos) << msg;
   EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view()));
   EXPECT_TRUE(rt::fits_texel_view(ctx().limits(), w.view(0, 64)));
   EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view(0, 6)));

@@ -8,7 +8,7 @@
 #include "kernel.glsl"
 PTN_PUSH_NONE
 layout(constant_id = 3) const uint kMode = 0;
-layout(binding = 0) uniform samplerBuffer t;
+layout(binding = 0, r32f) uniform readonly imageBuffer t;
 layout(binding = 1) readonly buffer A { float a[]; };
 layout(binding = 2) writeonly buffer O { float o[]; };
 void main() {
@@ -27,7 +27,7 @@ void main() {
     } else if (kMode == 1) {
       for (uint j = 0; j < 8; ++j) b[j] = a[base + j];
     } else {
-      for (uint j = 0; j < 8; ++j) b[j] = texelFetch(t, int(base + j)).r;
+      for (uint j = 0; j < 8; ++j) b[j] = imageLoad(t, int(base + j)).r;
     }
     for (uint j = 0; j < 8; ++j) acc[j] += b[j] * float(lane);
   }
