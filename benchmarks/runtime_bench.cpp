@@ -147,7 +147,8 @@ BENCHMARK(BM_Download)->Arg(1 << 20)->Arg(16 << 20)->Apply(repeated);
 
 // What one non-uniform load and one FMA cost inside a kernel: 1024 workgroups of 8 lanes,
 // each lane reading 1024 vec4s at scattered indices of a 64 KiB buffer, from a storage
-// buffer (0), a uniform buffer (1) or a texel buffer (2, 4 fetches). GB_per_s counts the 16 bytes of every lane's load.
+// buffer (0), a uniform buffer (1), an r32f texel buffer (2, 4 loads) or an rgba32f one
+// (3). GB_per_s counts the 16 bytes of every lane's load.
 void BM_Load(benchmark::State& state) {
   rt::Context& ctx = context();
   rt::KernelSpec spec;
@@ -182,7 +183,8 @@ void BM_ShareB(benchmark::State& state) {
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::in(a), rt::out(o)});
   timed_replays(graph, state);
-  state.SetLabel(state.range(0) == 0 ? "broadcast" : state.range(0) == 1 ? "storage loads" : "texel fetches");
+  static const char* const kModes[] = {"broadcast", "storage loads", "texel loads", "shuffle"};
+  state.SetLabel(kModes[state.range(0)]);
 }
 BENCHMARK(BM_ShareB)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Apply(repeated);
 

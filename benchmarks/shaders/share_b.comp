@@ -4,7 +4,8 @@
 #extension GL_KHR_shader_subgroup_shuffle : require
 // Ways for 8 lanes to get the same 8 floats, as the GEMM's B operand (BM_ShareB), 1024 times:
 // kMode 0: each lane loads one from a storage buffer, subgroupBroadcast shares them;
-// 1: every lane loads all 8 from a storage buffer; 2: every lane fetches all 8 from a texel buffer.
+// 1: every lane loads all 8 from a storage buffer; 2: every lane loads all 8 from an r32f
+// texel buffer; 3: as 0, with subgroupShuffle.
 #include "kernel.glsl"
 PTN_PUSH_NONE
 layout(constant_id = 3) const uint kMode = 0;
