@@ -13,12 +13,14 @@ namespace {
 enum : std::uint32_t {
   kMagic = 0x07230203,
   OpName = 5, OpEntryPoint = 15, OpExecutionMode = 16, OpCapability = 17, OpTypeInt = 21, OpTypeFloat = 22,
-  OpTypeVector = 23, OpTypeImage = 25, OpTypeArray = 28, OpTypeRuntimeArray = 29, OpTypeStruct = 30, OpTypePointer = 32,
+  OpTypeVector = 23, OpTypeImage = 25, OpTypeArray = 28, OpTypeRuntimeArray = 29, OpTypeStruct = 30,
+  OpTypePointer = 32,
   OpConstant = 43, OpVariable = 59, OpDecorate = 71, OpMemberDecorate = 72,
   DecSpecId = 1, DecBlock = 2, DecBufferBlock = 3, DecArrayStride = 6, DecNonWritable = 24, DecNonReadable = 25,
   DecBinding = 33, DecDescriptorSet = 34, DecOffset = 35,
   StorageUniformConstant = 0, StorageUniform = 2, StoragePushConstant = 9, StorageBuffer = 12,
-  ModeLocalSize = 17, kDimBuffer = 5, kFormatRgba32f = 1, kFormatR32f = 3, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
+  ModeLocalSize = 17, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
+  DimBuffer = 5, FormatRgba32f = 1, FormatR32f = 3,
 };
 
 struct Type {
@@ -152,9 +154,9 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
       // A readonly imageBuffer declared r32f or rgba32f is the one opaque binding this runtime knows.
       auto image = m.types.find(block);
       const bool buffer_image = image != m.types.end() && image->second.op == OpTypeImage &&
-                                image->second.operands.size() >= 7 && image->second.operands[1] == kDimBuffer;
+                                image->second.operands.size() >= 7 && image->second.operands[1] == DimBuffer;
       const std::uint32_t format = buffer_image ? image->second.operands[6] : 0;
-      texel_floats = format == kFormatRgba32f ? 4 : format == kFormatR32f ? 1 : 0;
+      texel_floats = format == FormatRgba32f ? 4 : format == FormatR32f ? 1 : 0;
       if (!texel_floats)
         throw fail("variable %" + std::to_string(v.id) +
                    ": the only opaque type supported is imageBuffer, declared r32f or rgba32f");
@@ -191,7 +193,8 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
       continue;
     }
     BindingInfo& first = merged.back();
-    if (first.uniform != b.uniform || first.texel_floats != b.texel_floats) throw fail("binding " + std::to_string(b.binding) + " is both uniform and storage");
+    if (first.uniform != b.uniform || first.texel_floats != b.texel_floats)
+      throw fail("binding " + std::to_string(b.binding) + " is declared as two kinds of buffer");
     first.readable = first.readable || b.readable;
     first.writable = first.writable || b.writable;
   }
