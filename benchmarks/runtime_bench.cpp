@@ -153,19 +153,17 @@ void BM_Load(benchmark::State& state) {
   rt::Context& ctx = context();
   rt::KernelSpec spec;
   spec.workgroup = {8, 1, 1};
-  const int which = static_cast<int>(state.range(0));
-  const rt::Kernel& k = ctx.kernel(which == 3   ? ptn::bench_shaders::load_texel4
-                                   : which == 2 ? ptn::bench_shaders::load_texel
-                                   : which == 1 ? ptn::bench_shaders::load_ubo
-                                                : ptn::bench_shaders::load_ssbo,
-                                   spec);
+  const rt::ShaderCode* const shaders[] = {&ptn::bench_shaders::load_ssbo, &ptn::bench_shaders::load_ubo,
+                                            &ptn::bench_shaders::load_texel, &ptn::bench_shaders::load_texel4};
+  static const char* const kLabels[] = {"storage buffer", "uniform buffer", "r32f texel buffer", "rgba32f texel buffer"};
+  const rt::Kernel& k = ctx.kernel(*shaders[state.range(0)], spec);
   rt::Buffer a = ctx.buffer(65536, rt::MemoryKind::Device, "a");
   rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
   ctx.upload(a, std::vector<float>(16384, 1.0f));
   rt::Graph graph(ctx);
   graph.dispatch(k, {1024, 1, 1}, {rt::in(a), rt::out(o)});
   const double total = timed_replays(graph, state);
-  state.SetLabel(which == 3 ? "rgba32f image buffer" : which == 2 ? "texel buffer" : which == 1 ? "uniform buffer" : "storage buffer");
+  state.SetLabel(kLabels[state.range(0)]);
   if (total > 0) state.counters["GB_per_s"] = 1024.0 * 8 * 1024 * 16 * state.iterations() / total * 1e-9;
 }
 BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Apply(repeated);

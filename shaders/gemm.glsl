@@ -32,14 +32,9 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
 
-// A(i) and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
-#ifdef PTN_TEXEL_A4
-vec4 gemm_a_load4(uint i) { return PTN_READ4(GEMM_A, i / 4); }
-float gemm_a_load(uint i) { return gemm_a_load4(i & ~3u)[i % 4]; }
-#else
-float gemm_a_load(uint i) { return PTN_READ(GEMM_A, i); }
-vec4 gemm_a_load4(uint i) { return vec4(gemm_a_load(i), gemm_a_load(i + 1), gemm_a_load(i + 2), gemm_a_load(i + 3)); }
-#endif
+// A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
+float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
+vec4 gemm_a_load4(uint i) { return PTN_READ_A4(GEMM_A, i / 4); }
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
 layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
 

@@ -130,9 +130,7 @@ TEST_F(AdamTest, WriteStepStoresTheStepAndItsBiasCorrections) {
 // 50001 floats (195 KiB) under a 64 KiB storage buffer range: four launches, the last
 // ending in a partial vec4, and the same bits as one launch.
 TEST_F(AdamTest, LargeTensorsAreUpdatedInSeveralLaunches) {
-  rt::ContextOptions o = validated();
-  o.limits = rt::LimitOverrides::parse("storage_buffer_range=64K");
-  rt::Context small(o);
+  rt::Context small(lowered("storage_buffer_range=64K"));
   std::size_t launches = 0;
   const nn::Shape s{50001};
   const auto got = run(small, s, kConfig, WeightDecay::L2, 3, &launches);

@@ -80,10 +80,7 @@ TEST_F(VkTest, IouIsBitIdenticalAcrossRuns) {
 
 // More instances than workgroups per dispatch: the runtime splits the launch.
 TEST(Iou, ManyInstancesUnderALoweredWorkgroupCount) {
-  rt::ContextOptions o;
-  o.validation = true;
-  o.limits = rt::LimitOverrides::parse("workgroup_count=3");
-  rt::Context c(o);
+  rt::Context c(lowered("workgroup_count=3"));
   const nn::Shape s{10, 7, 7};
   std::vector<float> pred, truth;
   volumes(nn::numel(s), 3, pred, truth);

@@ -34,7 +34,7 @@ TEST(Reflect, FillAndReduceSumInterfaces) {
   EXPECT_EQ(r.spec_ids.count(3), 1u);
 }
 
-// The two builds of a GEMM kernel differ only in how the inputs A and B are bound.
+// The three builds of a GEMM kernel differ only in how the inputs A and B are bound.
 TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
   const rt::ShaderInterface s = rt::reflect(shaders::conv_gather.span(), "conv_gather");
   const rt::ShaderInterface t = rt::reflect(shaders::conv_gather_texel.span(), "conv_gather_texel");

@@ -15,13 +15,6 @@
 namespace ptn::test {
 namespace {
 
-rt::ContextOptions lowered(const char* text) {
-  rt::ContextOptions o;
-  o.validation = true;
-  o.limits = rt::LimitOverrides::parse(text);
-  return o;
-}
-
 TEST(SplitDispatch, PartsCoverEveryGroupOnceWithinTheLimit) {
   const std::array<std::uint32_t, 3> groups{10, 7, 3}, max{4, 3, 2};
   std::vector<int> seen(10 * 7 * 3, 0);

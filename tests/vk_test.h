@@ -20,6 +20,14 @@
 
 namespace ptn::test {
 
+// Options of a validated context with lowered limits (rt::LimitOverrides::parse).
+inline rt::ContextOptions lowered(const char* text) {
+  rt::ContextOptions o;
+  o.validation = true;
+  o.limits = rt::LimitOverrides::parse(text);
+  return o;
+}
+
 class VkTest : public ::testing::Test {
  protected:
   // Options for the fixture's context; tests that need other limits build their own.
@@ -30,12 +38,10 @@ class VkTest : public ::testing::Test {
 
   void SetUp() override { ctx_ = std::make_unique<rt::Context>(validated()); }
 
-  // Replaces the fixture's context by one with lowered limits (rt::LimitOverrides::parse).
+  // Replaces the fixture's context by one with lowered limits.
   void lower_limits(const char* text) {
     expect_clean(*ctx_);
-    rt::ContextOptions o = validated();
-    o.limits = rt::LimitOverrides::parse(text);
-    ctx_ = std::make_unique<rt::Context>(o);
+    ctx_ = std::make_unique<rt::Context>(lowered(text));
   }
   void TearDown() override {
     if (ctx_) expect_clean(*ctx_);
