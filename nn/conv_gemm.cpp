@@ -9,16 +9,6 @@
 namespace ptn::nn {
 namespace {
 
-GemmVariant resolve(const rt::Context& ctx, GemmVariant v) {
-  if (v == GemmVariant::Auto) v = ctx.info().type == "CPU" ? GemmVariant::Lanes : GemmVariant::Tiled;
-  // The tiled core needs 256 invocations and 8 KiB of shared memory.
-  if (v == GemmVariant::Tiled &&
-      (ctx.limits().max_workgroup_invocations < 256 || ctx.limits().max_workgroup_size[0] < 16 ||
-       ctx.limits().max_workgroup_size[1] < 16 || ctx.limits().max_shared_memory < 8192))
-    v = GemmVariant::Lanes;
-  return v;
-}
-
 // How the lanes variant may read A (kGemmALayout in gemm.glsl).
 enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
 
@@ -136,10 +126,20 @@ void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64
 
 }  // namespace
 
+GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v) {
+  if (v == GemmVariant::Auto) v = ctx.info().type == "CPU" ? GemmVariant::Lanes : GemmVariant::Tiled;
+  // The tiled core needs 256 invocations and 8 KiB of shared memory.
+  if (v == GemmVariant::Tiled &&
+      (ctx.limits().max_workgroup_invocations < 256 || ctx.limits().max_workgroup_size[0] < 16 ||
+       ctx.limits().max_workgroup_size[1] < 16 || ctx.limits().max_shared_memory < 8192))
+    v = GemmVariant::Lanes;
+  return v;
+}
+
 void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
                  rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o) {
   check_geometry("conv_gather", geo);
-  const GemmVariant v = resolve(g.context(), o.variant);
+  const GemmVariant v = resolve_variant(g.context(), o.variant);
   // A = weight [small_c][large_c * taps], contiguous along k.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongK : kAScalar;
   const rt::Kernel& k =
@@ -159,7 +159,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
                   rt::BufferView bias, rt::BufferView out_large, const ConvOptions& o) {
   check_geometry("conv_scatter", geo);
   rt::Context& ctx = g.context();
-  const GemmVariant v = resolve(ctx, o.variant);
+  const GemmVariant v = resolve_variant(ctx, o.variant);
   // A = weight [small_c][large_c * taps] read transposed, contiguous along m.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
@@ -207,7 +207,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
 void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,
                       rt::BufferView grad, const ConvOptions& o) {
   check_geometry("conv_weight_grad", geo);
-  const GemmVariant v = resolve(g.context(), o.variant);
+  const GemmVariant v = resolve_variant(g.context(), o.variant);
   // A = small [batch][small_c][positions] with k = (batch, position): contiguous along
   // k within a batch when positions are a multiple of 4, along m with one position.
   const std::uint64_t S = geo.small_size();

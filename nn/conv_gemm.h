@@ -16,6 +16,9 @@ namespace ptn::nn {
 
 // How the GEMM core runs: Auto picks Lanes on CPU devices and Tiled on GPUs.
 enum class GemmVariant { Auto, Lanes, Tiled };
+// The variant that runs for `v` on this device: Auto resolved, Tiled where the device
+// lacks its workgroup size or shared memory.
+GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v);
 
 using Dims3 = std::array<std::uint32_t, 3>;
 

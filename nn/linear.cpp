@@ -1,7 +1,12 @@
 #include "nn/linear.h"
 
+#include <algorithm>
+
 #include "nn/activation.h"
+#include "nn/launch.h"
+#include "ptn_nn_shaders.h"
 #include "runtime/error.h"
+#include "shaders/linear_backward_weight.h"
 
 namespace ptn::nn {
 namespace {
@@ -18,6 +23,45 @@ ConvGeometry geometry(const char* op, const Shape& xs, const Shape& ws) {
   g.large_c = xs[1];
   g.small_c = ws[0];
   return g;
+}
+
+// Batches up to this size take linear_backward_weight.comp; longer ones the GEMM, whose
+// FMAs per stored value grow with the batch (measured crossover: docs/benchmarks.md).
+constexpr std::uint32_t kRankUpdateMaxBatch = 16;
+
+// dW (+)= dy^T x by the rank-update shader, in parts of kLinearBackwardWeightBatch batch
+// entries; false where its vec4 views do not apply (IN not a multiple of 4, unaligned views).
+bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, const TensorView& dy,
+                 const TensorView& dw, const LinearParams& p, bool accumulate) {
+  if (geo.batch > kRankUpdateMaxBatch || geo.large_c % 4 != 0 || x.view.offset % 16 != 0 || dw.view.offset % 16 != 0)
+    return false;
+  rt::Context& ctx = g.context();
+  // CPU devices: one subgroup a workgroup, 8 rows per invocation, and many runs per
+  // workgroup (lavapipe's cost per workgroup); GPUs: 64 invocations, 4 rows, one run.
+  const bool cpu = resolve_variant(ctx, p.variant) == GemmVariant::Lanes;
+  rt::KernelSpec spec;
+  spec.workgroup = {std::min(cpu ? std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64) : 64u,
+                             ctx.limits().max_workgroup_invocations),
+                    1, 1};
+  const std::uint32_t rows = cpu ? 8 : 4;
+  spec.constants = {{3, rows}};
+  const rt::Kernel& k = ctx.kernel(
+      rt::fits_texel_view(ctx.limits(), x.view, 4) ? shaders::linear_backward_weight_texel4 : shaders::linear_backward_weight,
+      spec);
+  const std::uint32_t quads = geo.large_c / 4, runs = (quads + spec.workgroup[0] - 1) / spec.workgroup[0];
+  const std::uint32_t tiles = cpu ? std::min<std::uint32_t>(runs, 128) : 1;
+  const std::array<std::uint32_t, 3> groups{(runs + tiles - 1) / tiles, (geo.small_c + rows - 1) / rows, 1};
+  for (std::uint32_t first = 0; first < geo.batch; first += kLinearBackwardWeightBatch) {
+    const std::uint32_t count = std::min(kLinearBackwardWeightBatch, geo.batch - first);
+    const bool add = accumulate || first > 0;
+    const double share = double(count) / geo.batch;
+    g.dispatch(k, groups, {rt::in(dy.view), rt::in(x.view), add ? rt::inout(dw.view) : rt::out(dw.view)},
+               shader::LinearBackwardWeightPush{first, count, geo.small_c, quads, tiles, add ? 1u : 0u},
+               {2.0 * geo.macs() * share, double(x.bytes() + dy.bytes()) * share + double(dw.bytes()) * (add ? 2 : 1)},
+               first == 0 && count == geo.batch ? "linear_backward_weight"
+                                                : "linear_backward_weight batch " + std::to_string(first) + "+");
+  }
+  return true;
 }
 
 }  // namespace
@@ -45,7 +89,8 @@ void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView&
   const ConvGeometry geo = geometry("linear_backward_weight", x.shape, dw.shape);
   check_shape("linear_backward_weight", "dy", dy, {x.shape[0], dw.shape[0]});
   check_shape("linear_backward_weight", "dweight", dw, dw.shape);
-  conv_weight_grad(g, geo, dy.view, x.view, dw.view, conv_options(p, "linear_backward_weight", accumulate));
+  if (!rank_update(g, geo, x, dy, dw, p, accumulate))
+    conv_weight_grad(g, geo, dy.view, x.view, dw.view, conv_options(p, "linear_backward_weight", accumulate));
   if (db.view.buffer) {
     check_shape("linear_backward_weight", "dbias", db, {dw.shape[0]});
     bias_grad(g, geo.batch, geo.small_c, 1, dy.view, db.view, accumulate, "linear_backward_bias");

@@ -1,5 +1,7 @@
 // linear forward and backward against the double-precision reference, for both
-// GEMM variants, at the paper's skinny shapes and odd ones; finite differences.
+// GEMM variants, at the paper's skinny shapes and odd ones; finite differences. The
+// weight gradient of batches up to 16 with IN a multiple of 4 runs the rank-update shader
+// linear_backward_weight (in parts of 8 batch entries), other shapes the GEMM.
 #include "nn/linear.h"
 #include "vk_test.h"
 
@@ -46,12 +48,41 @@ class LinearTest : public VkTest {
     check_case({6, 512}, {13824, 512}, A::Relu, v);     // decoder fc
     check_case({1, 7}, {3, 7}, A::None, v);
     check_case({9, 33}, {65, 33}, A::Tanh, v);
-    check_case({13, 100}, {129, 100}, A::Sigmoid, v);
+    check_case({13, 100}, {129, 100}, A::Sigmoid, v);  // rank update in two parts, partial runs and rows
+    check_case({16, 1028}, {3, 1028}, A::None, v);     // two full parts, fewer rows than one invocation's
+    check_case({17, 64}, {20, 64}, A::None, v);        // batch 17: the GEMM
+  }
+
+  // dW += dy^T x on a dW that holds values already.
+  void check_accumulate(std::uint32_t batch, nn::GemmVariant v) {
+    SCOPED_TRACE("batch " + std::to_string(batch));
+    const nn::Shape xs{batch, 40}, ws{24, 40}, ys{batch, 24};
+    const auto x = random_floats(nn::numel(xs), 1), dy = random_floats(nn::numel(ys), 2);
+    const auto before = random_floats(nn::numel(ws), 3), bias_before = random_floats(24, 4);
+    nn::Tensor tx(ctx(), xs, "x"), tdy(ctx(), ys, "dy"), tdw(ctx(), ws, "dw"), tdb(ctx(), {24}, "db");
+    ctx().upload(tx.buffer(), x);
+    ctx().upload(tdy.buffer(), dy);
+    ctx().upload(tdw.buffer(), before);
+    ctx().upload(tdb.buffer(), bias_before);
+    rt::Graph g(ctx());
+    nn::linear_backward_weight(g, tx, tdy, tdw, tdb, {nn::Activation::None, v}, true);
+    g.run();
+    auto want = nn::linear_backward_weight_reference(to_double(x), xs, to_double(dy), ws);
+    for (std::size_t i = 0; i < want.size(); ++i) want[i] += before[i];
+    auto want_bias = channel_sums(dy, 24, 1);
+    for (std::size_t i = 0; i < want_bias.size(); ++i) want_bias[i] += bias_before[i];
+    EXPECT_LT(rel_l2(ctx().download<float>(tdw.buffer()), want), 1e-5);
+    EXPECT_LT(rel_l2(ctx().download<float>(tdb.buffer()), want_bias), 1e-5);
+  }
+  void check_accumulate_all(nn::GemmVariant v) {
+    for (std::uint32_t batch : {6u, 13u, 20u}) check_accumulate(batch, v);  // rank update, in two parts, GEMM
   }
 };
 
 TEST_F(LinearTest, MatchesReferenceWithLanes) { check_all(nn::GemmVariant::Lanes); }
 TEST_F(LinearTest, MatchesReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
+TEST_F(LinearTest, WeightGradientAccumulatesWithLanes) { check_accumulate_all(nn::GemmVariant::Lanes); }
+TEST_F(LinearTest, WeightGradientAccumulatesWithTiled) { check_accumulate_all(nn::GemmVariant::Tiled); }
 // The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
 TEST_F(LinearTest, MatchesReferenceWithLanesFromStorageBuffers) {
   lower_limits("texel_buffer_elements=1");
