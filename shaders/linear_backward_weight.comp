@@ -22,8 +22,11 @@ const uint kBatch = kLinearBackwardWeightBatch;
 void main() {
   const uint M = pc.p.out_features, Q = pc.p.in_quads, B = pc.p.batch, W = gl_WorkGroupSize.x;
   const uint o0 = PTN_GROUP_ID.y * kRows;
-  // The batch loops run to the constant kBatch, selecting zero past B: lavapipe keeps the
-  // arrays in registers only when their indices are constants.
+  // The batch loops run to the constant kBatch, selecting zero past B, so that the arrays
+  // are indexed by constants (registers, not memory). Loaded once, before the runs: each
+  // load is a loop over the lanes on llvmpipe, which loads once for all lanes only at
+  // indices built from constants and push constants alone (fc1 with these loads in the run
+  // loop: 27.3 ms; here: 20.4).
   float a[kRows][kBatch];
   for (uint r = 0; r < kRows; ++r)
     for (uint b = 0; b < kBatch; ++b)
