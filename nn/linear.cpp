@@ -48,15 +48,15 @@ bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, con
   const rt::Kernel& k = ctx.kernel(
       rt::fits_texel_view(ctx.limits(), x.view, 4) ? shaders::linear_backward_weight_texel4 : shaders::linear_backward_weight,
       spec);
-  const std::uint32_t quads = geo.large_c / 4, runs = (quads + spec.workgroup[0] - 1) / spec.workgroup[0];
-  const std::uint32_t tiles = cpu ? std::min<std::uint32_t>(runs, 128) : 1;
-  const std::array<std::uint32_t, 3> groups{(runs + tiles - 1) / tiles, (geo.small_c + rows - 1) / rows, 1};
+  const std::uint32_t quads = geo.large_c / 4, row_runs = (quads + spec.workgroup[0] - 1) / spec.workgroup[0];
+  const std::uint32_t runs = cpu ? std::min<std::uint32_t>(row_runs, 128) : 1;  // per workgroup
+  const std::array<std::uint32_t, 3> groups{(row_runs + runs - 1) / runs, (geo.small_c + rows - 1) / rows, 1};
   for (std::uint32_t first = 0; first < geo.batch; first += kLinearBackwardWeightBatch) {
     const std::uint32_t count = std::min(kLinearBackwardWeightBatch, geo.batch - first);
     const bool add = accumulate || first > 0;
     const double share = double(count) / geo.batch;
     g.dispatch(k, groups, {rt::in(dy.view), rt::in(x.view), add ? rt::inout(dw.view) : rt::out(dw.view)},
-               shader::LinearBackwardWeightPush{first, count, geo.small_c, quads, tiles, add ? 1u : 0u},
+               shader::LinearBackwardWeightPush{first, count, geo.small_c, quads, runs, add ? 1u : 0u},
                {2.0 * geo.macs() * share, double(x.bytes() + dy.bytes()) * share + double(dw.bytes()) * (add ? 2 : 1)},
                first == 0 && count == geo.batch ? "linear_backward_weight"
                                                 : "linear_backward_weight batch " + std::to_string(first) + "+");

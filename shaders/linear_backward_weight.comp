@@ -3,7 +3,7 @@
 // dW[o][i] (+)= sum_b dy[b][o] * x[b][i]: linear's weight gradient as a rank update over
 // at most kLinearBackwardWeightBatch batch entries, for short batches (the paper's 6),
 // where a GEMM with k = 6 spends its time on storing dW, not on FMAs (3 GFLOP/s on lavapipe).
-// A workgroup owns kRows rows of dW and `tiles` runs of (workgroup size) vec4 along them:
+// A workgroup owns kRows rows of dW and `runs` runs of (workgroup size) vec4 along them:
 // each invocation loads its rows' dy once, then per run loads one vec4 of x per batch entry
 // (rgba32f texels where they fit) and stores kRows vec4; the lanes store consecutive vec4
 // of a row, whole cache lines. Each dW element is one invocation's sum in batch order.
@@ -31,8 +31,8 @@ void main() {
   for (uint r = 0; r < kRows; ++r)
     for (uint b = 0; b < kBatch; ++b)
       a[r][b] = b < B ? dy[(pc.p.batch_begin + b) * M + min(o0 + r, M - 1)] : 0.0;
-  for (uint t = 0; t < pc.p.tiles; ++t) {
-    const uint first = (PTN_GROUP_ID.x * pc.p.tiles + t) * W;
+  for (uint t = 0; t < pc.p.runs; ++t) {
+    const uint first = (PTN_GROUP_ID.x * pc.p.runs + t) * W;
     if (first >= Q) break;
     const uint c = first + gl_LocalInvocationID.x;
     vec4 xv[kBatch];

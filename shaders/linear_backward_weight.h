@@ -8,7 +8,7 @@ struct LinearBackwardWeightPush {
   uint batch;         // at most kLinearBackwardWeightBatch
   uint out_features;  // rows of dW
   uint in_quads;      // columns of dW / 4
-  uint tiles;         // runs of (workgroup size) vec4 per row that a workgroup stores
+  uint runs;          // runs of (workgroup size) vec4 per row that a workgroup stores
   uint accumulate;    // 1: dW += dy^T x, 0: dW = dy^T x
 };
 PTN_SHADER_NAMESPACE_END

@@ -3,10 +3,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Compile settings of a gtest binary. Its common headers are compiled once for the binary
+# rather than once per file: gtest and vk_test.h were 3.4 s of a test file's 4-8 s (g++ -O3).
+# Under the sanitizers its own code is not optimised: clang's instrumented -O3 took twice the
+# time of -O0 to compile, and what the tests spend their time on is in the libraries.
+function(ptn_test_binary target)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> ${ARGN})
+  if(PTN_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 # Every tests/*_test.cpp joins the one test binary.
 file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
 target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data ptn_run GTest::gtest ptn_warnings)
+ptn_test_binary(ptn_tests vk_test.h)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 300)
@@ -17,6 +29,7 @@ foreach(concept mesh render synth dataset pipeline)
   if(sources)
     add_executable(ptn_data_${concept}_tests ${sources})
     target_link_libraries(ptn_data_${concept}_tests PRIVATE ptn_data GTest::gtest_main ptn_warnings)
+    ptn_test_binary(ptn_data_${concept}_tests)
     target_compile_definitions(ptn_data_${concept}_tests PRIVATE
       PTN_TEST_FILES="${CMAKE_CURRENT_SOURCE_DIR}/data/files")
     gtest_discover_tests(ptn_data_${concept}_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)

@@ -3,6 +3,7 @@
 // graph, updates split under a small storage buffer range, and errors.
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include "nn/adam.h"
 #include "vk_test.h"
@@ -145,8 +146,10 @@ TEST_F(AdamTest, WrongArgumentsAreRejected) {
   rt::Buffer tiny = ctx().buffer(16, rt::MemoryKind::Device, "tiny");
   rt::Graph graph(ctx());
   EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, v, hyper); }), "adam: v has shape [2, 5], expected [10]");
-  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, m, tiny); }),
-            "adam: the hyperparameter buffer holds 16 bytes, " + std::to_string(nn::kAdamHyperBytes) + " needed");
+  // One ostringstream, not operator+ on strings: g++ 12 -O3 warns falsely (-Warray-bounds) there.
+  std::ostringstream want;
+  want << "adam: the hyperparameter buffer holds 16 bytes, " << nn::kAdamHyperBytes << " needed";
+  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, m, tiny); }), want.str());
   EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {}, 0); }), "adam: steps are counted from 1");
   EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {.beta2 = 1.0f}, 1); }),
             "adam: betas must lie in [0, 1), got 0.900000 and 1.000000");

@@ -6,6 +6,7 @@ add_executable(ptn_checkpoint_tests
   file_test.cpp
   run_dir_test.cpp)
 target_link_libraries(ptn_checkpoint_tests PRIVATE ptn_checkpoint GTest::gtest_main ptn_warnings)
+ptn_test_binary(ptn_checkpoint_tests)
 gtest_discover_tests(ptn_checkpoint_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
 # Reads back every checkpoint of a run directory, for tests/kill_resume.sh.

@@ -6,6 +6,7 @@ add_executable(ptn_infer_tests
   baselines_test.cpp
   report_test.cpp)
 target_link_libraries(ptn_infer_tests PRIVATE ptn_infer nlohmann_json::nlohmann_json GTest::gtest_main ptn_warnings)
+ptn_test_binary(ptn_infer_tests)
 gtest_discover_tests(ptn_infer_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "PTN_VALIDATION=1" TIMEOUT 120)
 
