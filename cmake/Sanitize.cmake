@@ -7,6 +7,17 @@
 #   ctest --test-dir build-asan      # the sanitizers' options come with the build (below)
 include(CMakeDependentOption)
 option(PTN_SANITIZE "Build everything with ASan and UBSan (clang only)" OFF)
+
+# Targets whose own code is thin (test binaries, the programs' main files) compile at -O0
+# under the sanitizers: clang's instrumented -O3 took twice the time to compile, and the
+# work they run is in the libraries, which keep -O3.
+function(ptn_unoptimised_when_sanitized)
+  if(PTN_SANITIZE)
+    foreach(target IN LISTS ARGN)
+      target_compile_options(${target} PRIVATE -O0)
+    endforeach()
+  endif()
+endfunction()
 cmake_dependent_option(PTN_FUZZ "Build the libFuzzer targets of tests/fuzz" ON "PTN_SANITIZE" OFF)
 
 if(PTN_SANITIZE)

@@ -5,13 +5,9 @@ include(GoogleTest)
 
 # Compile settings of a gtest binary. Its common headers are compiled once for the binary
 # rather than once per file: gtest and vk_test.h were 3.4 s of a test file's 4-8 s (g++ -O3).
-# Under the sanitizers its own code is not optimised: clang's instrumented -O3 took twice the
-# time of -O0 to compile, and what the tests spend their time on is in the libraries.
 function(ptn_test_binary target)
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> ${ARGN})
-  if(PTN_SANITIZE)
-    target_compile_options(${target} PRIVATE -O0)
-  endif()
+  ptn_unoptimised_when_sanitized(${target})
 endfunction()
 
 # Every tests/*_test.cpp joins the one test binary.

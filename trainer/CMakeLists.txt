@@ -33,3 +33,5 @@ target_link_libraries(ptn-eval PRIVATE ptn_infer ptn_app CLI11::CLI11 ptn_warnin
 # ptn-predict: one image (a file, or a dataset's view) to .npy, .binvox, .obj and a picture.
 add_executable(ptn-predict ptn_predict.cpp)
 target_link_libraries(ptn-predict PRIVATE ptn_infer ptn_app CLI11::CLI11 ptn_warnings)
+
+ptn_unoptimised_when_sanitized(ptn-selfcheck ptn-data ptn-train ptn-eval ptn-predict)
