@@ -7,6 +7,7 @@
 #   ctest --test-dir build-asan      # the sanitizers' options come with the build (below)
 include(CMakeDependentOption)
 option(PTN_SANITIZE "Build everything with ASan and UBSan (clang only)" OFF)
+cmake_dependent_option(PTN_FUZZ "Build the libFuzzer targets of tests/fuzz" ON "PTN_SANITIZE" OFF)
 
 # Targets whose own code is thin (test binaries, the programs' main files) compile at -O0
 # under the sanitizers: clang's instrumented -O3 took twice the time to compile, and the
@@ -18,7 +19,6 @@ function(ptn_unoptimised_when_sanitized)
     endforeach()
   endif()
 endfunction()
-cmake_dependent_option(PTN_FUZZ "Build the libFuzzer targets of tests/fuzz" ON "PTN_SANITIZE" OFF)
 
 if(PTN_SANITIZE)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
