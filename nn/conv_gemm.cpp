@@ -26,8 +26,7 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
     spec.constants = {{3, 1}, {4, 1024}};
     spec.shared_memory = 2 * 1024 * sizeof(float);
   } else {
-    spec.workgroup = {std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64), 1, 1};
-    spec.workgroup[0] = std::min(spec.workgroup[0], ctx.limits().max_workgroup_invocations);
+    spec.workgroup = {subgroup_workgroup(ctx), 1, 1};
     spec.constants = {{3, 0}, {4, 1}, {5, layout}, {6, wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }

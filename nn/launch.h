@@ -1,6 +1,7 @@
 // Helpers shared by the launchers in nn/.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -37,6 +38,13 @@ inline rt::KernelSpec elementwise_spec(const rt::Context& context) {
   rt::KernelSpec spec;
   spec.workgroup = {std::min<std::uint32_t>(64, context.limits().max_workgroup_invocations), 1, 1};
   return spec;
+}
+
+// Invocations of a workgroup that is one subgroup (the lanes kernels for CPU devices), at
+// most 64 and the device's maximum.
+inline std::uint32_t subgroup_workgroup(const rt::Context& context) {
+  return std::min(std::clamp<std::uint32_t>(context.limits().subgroup_size, 1, 64),
+                  context.limits().max_workgroup_invocations);
 }
 
 }  // namespace ptn::nn

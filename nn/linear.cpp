@@ -40,9 +40,7 @@ bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, con
   // workgroup (lavapipe's cost per workgroup); GPUs: 64 invocations, 4 rows, one run.
   const bool cpu = resolve_variant(ctx, p.variant) == GemmVariant::Lanes;
   rt::KernelSpec spec;
-  spec.workgroup = {std::min(cpu ? std::clamp<std::uint32_t>(ctx.limits().subgroup_size, 1, 64) : 64u,
-                             ctx.limits().max_workgroup_invocations),
-                    1, 1};
+  spec.workgroup = {cpu ? subgroup_workgroup(ctx) : std::min(64u, ctx.limits().max_workgroup_invocations), 1, 1};
   const std::uint32_t rows = cpu ? 8 : 4;
   spec.constants = {{3, rows}};
   const rt::Kernel& k = ctx.kernel(
