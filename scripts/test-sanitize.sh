@@ -4,10 +4,13 @@
 # over its corpus. Run after scripts/setup.sh, which installs the project's own packages;
 # this installs only what it adds (clang, its runtimes, llvm-symbolizer).
 #   PTN_FUZZ_SECONDS   seconds per fuzz target (default 5)
+#   PTN_FUZZ_SEED      libFuzzer's seed (default 1: CI makes the same inputs each run, so a
+#                      submission fails only on what it changed; 0 draws a new seed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-asan
 fuzz_seconds=${PTN_FUZZ_SECONDS:-5}
+fuzz_seed=${PTN_FUZZ_SEED:-1}
 
 scripts/install-packages.sh clang libclang-rt-14-dev llvm
 
@@ -38,8 +41,8 @@ mkdir -p "$artifacts"
 for target in "$build"/tests/fuzz/*_fuzz; do
   name=$(basename "$target" _fuzz)
   scratch=$(mktemp -d)
-  echo "fuzzing $name for ${fuzz_seconds}s"
-  if ! "$target" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  echo "fuzzing $name for ${fuzz_seconds}s, seed $fuzz_seed"
+  if ! "$target" -seed="$fuzz_seed" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$artifacts/$name-" "$scratch" "tests/fuzz/corpus/$name" 2>"$build/fuzz-$name.log"; then
     tail -n 60 "$build/fuzz-$name.log"
     echo "fuzz target $name failed: the input is in $artifacts; add it to tests/fuzz/corpus/$name and fix the parser"

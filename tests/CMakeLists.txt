@@ -27,7 +27,7 @@ foreach(concept mesh render synth dataset pipeline)
     target_link_libraries(ptn_data_${concept}_tests PRIVATE ptn_data GTest::gtest_main ptn_warnings)
     ptn_test_binary(ptn_data_${concept}_tests)
     target_compile_definitions(ptn_data_${concept}_tests PRIVATE
-      PTN_TEST_FILES="${CMAKE_CURRENT_SOURCE_DIR}/data/files")
+      PTN_TEST_FILES="${CMAKE_CURRENT_SOURCE_DIR}/data/files" PTN_FUZZ_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
     gtest_discover_tests(ptn_data_${concept}_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
   endif()
 endforeach()

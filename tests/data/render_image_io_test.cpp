@@ -141,6 +141,18 @@ TEST(ImageIo, RefusesJpegScansWithUndefinedHuffmanTables) {
                     "tables.jpg: not a readable image (corrupt JPEG: a scan uses Huffman table AC 0");
 }
 
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/ub_jpeg_scan_ends_early.jpg, a 16x16 noise
+// JPEG cut inside its scan and closed with EOI): stb_image 2.27 shifts a zero by 32 bits or
+// more once the scan runs out (tests/sanitizers/ubsan_ignorelist.txt says why that is
+// harmless). The missing data decode as zero bits, as libjpeg does; under UBSan this test
+// also checks that nothing else in stb's decoder is undefined on such input.
+TEST(ImageIo, JpegScanEndingEarlyDecodes) {
+  const Image img = read_image(fs::path(PTN_FUZZ_CORPUS) / "image" / "ub_jpeg_scan_ends_early.jpg");
+  EXPECT_EQ(img.width, 16u);
+  EXPECT_EQ(img.height, 16u);
+  EXPECT_EQ(img.pixels.size(), 16u * 16u * img.channels);
+}
+
 TEST(ImageIo, ErrorsNameTheFile) {
   expect_unreadable([] { read_image(fs::path(PTN_TEST_FILES) / "render_not_an_image.txt"); },
                     "render_not_an_image.txt");

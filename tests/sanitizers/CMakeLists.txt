@@ -4,6 +4,9 @@
 # their branches, which the prebuilt libraries would hide.
 find_path(PTN_STB_HEADERS stb_image.h PATH_SUFFIXES stb REQUIRED)
 add_library(ptn_stb_sanitized STATIC stb_image.c)
+set(ignorelist ${CMAKE_CURRENT_SOURCE_DIR}/ubsan_ignorelist.txt)
+target_compile_options(ptn_stb_sanitized PRIVATE -fsanitize-ignorelist=${ignorelist})
+set_source_files_properties(stb_image.c PROPERTIES OBJECT_DEPENDS ${ignorelist})
 target_include_directories(ptn_stb_sanitized SYSTEM PUBLIC ${PTN_STB_HEADERS})
 
 find_package(tinyobjloader REQUIRED)
