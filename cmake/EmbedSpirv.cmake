@@ -11,11 +11,11 @@ string(REGEX REPLACE "(([^,]*,){8})" "\\1\n  " words "${words}")
 file(WRITE ${OUT} "// Generated from ${NAME}.comp by cmake/EmbedSpirv.cmake.
 #include \"runtime/shader_code.h\"
 namespace {
-const std::uint32_t kWords[] = {
+const std::uint32_t ${NAME}_words[] = {
   ${words}
 };
 }  // namespace
 namespace ${NAMESPACE} {
-extern const ::ptn::rt::ShaderCode ${NAME}{\"${NAME}\", kWords, sizeof(kWords) / sizeof(kWords[0])};
+extern const ::ptn::rt::ShaderCode ${NAME}{\"${NAME}\", ${NAME}_words, std::size(${NAME}_words)};
 }  // namespace ${NAMESPACE}
 ")

@@ -6,16 +6,16 @@
 namespace ptn::nn {
 namespace {
 
-void check(bool ok, const std::string& what) {
+void check2d(bool ok, const std::string& what) {
   if (!ok) throw rt::Error("conv2d: " + what);
 }
 
 // x as the large side, y as the small side of the GEMM geometry, depth 1.
 ConvGeometry geometry(const Shape& xs, const Shape& ws, const Conv2dParams& p) {
-  check(xs.size() == 4 && ws.size() == 4, "x must be [B, IC, H, W] and weight [OC, IC, KH, KW], got x " +
-                                              to_string(xs) + " and weight " + to_string(ws));
-  check(xs[1] == ws[1], "x has " + std::to_string(xs[1]) + " channels, weight expects " + std::to_string(ws[1]));
-  check(p.stride[0] > 0 && p.stride[1] > 0, "stride must be positive");
+  check2d(xs.size() == 4 && ws.size() == 4, "x must be [B, IC, H, W] and weight [OC, IC, KH, KW], got x " +
+                                                to_string(xs) + " and weight " + to_string(ws));
+  check2d(xs[1] == ws[1], "x has " + std::to_string(xs[1]) + " channels, weight expects " + std::to_string(ws[1]));
+  check2d(p.stride[0] > 0 && p.stride[1] > 0, "stride must be positive");
   const Shape ys = conv2d_output_shape(xs, ws, p);
   ConvGeometry g;
   g.batch = xs[0];
@@ -32,9 +32,10 @@ ConvGeometry geometry(const Shape& xs, const Shape& ws, const Conv2dParams& p) {
 }  // namespace
 
 Shape conv2d_output_shape(const Shape& x, const Shape& w, const Conv2dParams& p) {
-  check(x.size() == 4 && w.size() == 4, "x must be [B, IC, H, W] and weight [OC, IC, KH, KW]");
+  check2d(x.size() == 4 && w.size() == 4, "x must be [B, IC, H, W] and weight [OC, IC, KH, KW]");
   const auto out = [&](std::uint32_t in, std::uint32_t k, std::uint32_t s, std::uint32_t pad) {
-    check(in + 2 * pad >= k, "kernel " + std::to_string(k) + " larger than the padded input " + std::to_string(in + 2 * pad));
+    check2d(in + 2 * pad >= k,
+            "kernel " + std::to_string(k) + " larger than the padded input " + std::to_string(in + 2 * pad));
     return (in + 2 * pad - k) / s + 1;
   };
   return {x[0], w[0], out(x[2], w[2], p.stride[0], p.padding[0]), out(x[3], w[3], p.stride[1], p.padding[1])};

@@ -6,7 +6,7 @@
 namespace ptn::nn {
 namespace {
 
-void check(bool ok, const std::string& what) {
+void check3d(bool ok, const std::string& what) {
   if (!ok) throw rt::Error("conv_transpose3d: " + what);
 }
 
@@ -52,15 +52,15 @@ void for_each_tap(const Shape& xs, const Shape& ws, const ConvTranspose3dParams&
 }  // namespace
 
 Shape conv_transpose3d_output_shape(const Shape& x, const Shape& w, const ConvTranspose3dParams& p) {
-  check(x.size() == 5 && w.size() == 5, "x must be [B, IC, D, H, W] and weight [IC, OC, KD, KH, KW], got x " +
-                                            to_string(x) + " and weight " + to_string(w));
-  check(x[1] == w[0], "x has " + std::to_string(x[1]) + " channels, weight expects " + std::to_string(w[0]));
+  check3d(x.size() == 5 && w.size() == 5, "x must be [B, IC, D, H, W] and weight [IC, OC, KD, KH, KW], got x " +
+                                              to_string(x) + " and weight " + to_string(w));
+  check3d(x[1] == w[0], "x has " + std::to_string(x[1]) + " channels, weight expects " + std::to_string(w[0]));
   Shape y{x[0], w[1], 0, 0, 0};
   for (int d = 0; d < 3; ++d) {
-    check(p.stride[d] > 0, "stride must be positive");
-    check(p.output_padding[d] < p.stride[d], "output padding must be smaller than the stride");
+    check3d(p.stride[d] > 0, "stride must be positive");
+    check3d(p.output_padding[d] < p.stride[d], "output padding must be smaller than the stride");
     const long size = long(x[2 + d] - 1) * p.stride[d] - 2 * long(p.padding[d]) + w[2 + d] + p.output_padding[d];
-    check(size > 0, "padding leaves no output");
+    check3d(size > 0, "padding leaves no output");
     y[2 + d] = static_cast<std::uint32_t>(size);
   }
   return y;

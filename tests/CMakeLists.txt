@@ -5,8 +5,10 @@ include(GoogleTest)
 
 # Compile settings of a gtest binary. Its common headers are compiled once for the binary
 # rather than once per file: gtest and vk_test.h were 3.4 s of a test file's 4-8 s (g++ -O3).
+# Never a unity build (the sanitizer job's): test files each name their own Case, kN, cases.
 function(ptn_test_binary target)
   target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <string> <vector> ${ARGN})
+  set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
   ptn_unoptimised_when_sanitized(${target})
 endfunction()
 

@@ -26,9 +26,27 @@ struct Object {
 };
 
 // How a wrong pipeline would differ from the projector's camera.
-enum class Fault { None, Mirrored, Rotated, Offset };
+enum class Fault { Mirrored, Rotated, Offset };
 
-Object make_object(std::string_view category, std::uint64_t seed, Fault fault) {
+// The masks of `o` as a left-handed camera (image x flipped) or one shifted two pixels right
+// would make them.
+Object moved(const Object& o, Fault fault) {
+  Object out{o.volume, {}};
+  for (const data::Image& m : o.masks) {
+    data::Image shifted(m.width, m.height, 1, 0);
+    for (std::uint32_t i = 0; i < m.height; ++i)
+      for (std::uint32_t j = 0; j < m.width; ++j) {
+        const std::int64_t from = fault == Fault::Mirrored ? m.width - 1 - j : std::int64_t{j} - 2;
+        if (from >= 0) *shifted.at(i, j) = *m.at(i, static_cast<std::uint32_t>(from));
+      }
+    out.masks.push_back(std::move(shifted));
+  }
+  return out;
+}
+
+// One object, its masks rendered from the projector's views or, rotated, each off by 15
+// degrees of azimuth (one view).
+Object make_object(std::string_view category, std::uint64_t seed, bool rotated) {
   data::Mesh mesh = data::synth_object(category, seed);
   data::normalize_mesh(mesh);
   const data::Volume v = data::voxelize(mesh, kN);
@@ -38,19 +56,8 @@ Object make_object(std::string_view category, std::uint64_t seed, Fault fault) {
   r.mask_size = kN;
   const nn::Camera camera = nn::camera_preset();
   for (nn::View view : nn::view_set(kViews)) {
-    if (fault == Fault::Rotated) view.azimuth += 15.0;  // off by one view
-    data::Image m = data::render_view(mesh, camera, view, r).mask;
-    if (fault == Fault::Mirrored || fault == Fault::Offset) {
-      // Mirrored: a left-handed camera (image x flipped). Offset: shifted two pixels right.
-      data::Image moved(m.width, m.height, 1, 0);
-      for (std::uint32_t i = 0; i < m.height; ++i)
-        for (std::uint32_t j = 0; j < m.width; ++j) {
-          const std::int64_t from = fault == Fault::Mirrored ? m.width - 1 - j : std::int64_t{j} - 2;
-          if (from >= 0) *moved.at(i, j) = *m.at(i, static_cast<std::uint32_t>(from));
-        }
-      m = moved;
-    }
-    o.masks.push_back(std::move(m));
+    if (rotated) view.azimuth += 15.0;
+    o.masks.push_back(data::render_view(mesh, camera, view, r).mask);
   }
   return o;
 }
@@ -88,23 +95,27 @@ class DatasetCamera : public VkTest {
     return sum / (double(B) * kViews);
   }
 
-  std::vector<Object> objects(Fault fault) {
+  std::vector<Object> objects(bool rotated) {
     std::vector<Object> out;
     for (std::string_view c : data::synth_categories())
-      for (std::uint64_t seed : {3u, 4u}) out.push_back(make_object(c, seed, fault));
+      for (std::uint64_t seed : {3u, 4u}) out.push_back(make_object(c, seed, rotated));
     return out;
   }
 };
 
 TEST_F(DatasetCamera, RenderedMasksMatchProjectedVoxels) {
-  const double iou = mean_iou(objects(Fault::None));
+  const double iou = mean_iou(objects(false));
   std::printf("mean IoU of rendered masks and projected voxels: %.4f\n", iou);
   EXPECT_GE(iou, 0.9);
 }
 
 TEST_F(DatasetCamera, AWrongCameraFails) {
+  const std::vector<Object> right = objects(false), rotated = objects(true);
   for (Fault f : {Fault::Mirrored, Fault::Rotated, Fault::Offset}) {
-    const double iou = mean_iou(objects(f));
+    std::vector<Object> wrong = rotated;
+    if (f != Fault::Rotated)
+      std::transform(right.begin(), right.end(), wrong.begin(), [f](const Object& o) { return moved(o, f); });
+    const double iou = mean_iou(wrong);
     std::printf("fault %d: mean IoU %.4f\n", static_cast<int>(f), iou);
     EXPECT_LT(iou, 0.9) << "fault " << static_cast<int>(f);
   }

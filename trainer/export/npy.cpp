@@ -14,8 +14,8 @@ namespace {
 constexpr std::string_view kMagic = "\x93NUMPY";
 constexpr std::size_t kAlign = 64;                      // numpy aligns the data to 64 bytes
 constexpr std::size_t kMaxAxes = 32;                    // numpy's own limit (NPY_MAXDIMS)
-constexpr std::size_t kMaxHeader = 1 << 16;             // real headers are ~100 bytes
-constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
+constexpr std::size_t kNpyMaxHeader = 1 << 16;             // real headers are ~100 bytes
+constexpr std::size_t kNpyMaxFileBytes = std::size_t{1} << 30;
 
 std::string shape_text(std::span<const std::size_t> shape) {
   std::string s = "(";
@@ -196,7 +196,7 @@ NpyArray decode_npy(std::span<const std::uint8_t> bytes, const std::string& name
   const std::size_t prefix = kMagic.size() + 2 + len_bytes;
   if (bytes.size() < prefix) throw ExportError(name + ": truncated .npy header");
   const std::uint64_t header_len = read_le(bytes.data() + 8, len_bytes);
-  if (header_len > kMaxHeader || header_len > bytes.size() - prefix)
+  if (header_len > kNpyMaxHeader || header_len > bytes.size() - prefix)
     throw ExportError(name + ": .npy header length " + std::to_string(header_len) + " runs past the file");
   const std::string_view text(reinterpret_cast<const char*>(bytes.data() + prefix), header_len);
   const Header h = parse_header(text, name);
@@ -246,7 +246,7 @@ NpyArray decode_npy(std::span<const std::uint8_t> bytes, const std::string& name
 }
 
 NpyArray read_npy(const std::filesystem::path& path) {
-  const auto bytes = read_file_bytes(path, kMaxFileBytes);
+  const auto bytes = read_file_bytes(path, kNpyMaxFileBytes);
   return decode_npy(bytes, path.string());
 }
 
