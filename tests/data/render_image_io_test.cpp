@@ -9,6 +9,7 @@
 
 #include "trainer/data/error.h"
 #include "trainer/data/render/image_io.h"
+#include "trainer/data/render/stb_guard.h"
 #include "trainer/data/rng.h"
 
 namespace ptn::data {
@@ -151,6 +152,27 @@ TEST(ImageIo, JpegScanEndingEarlyDecodes) {
   EXPECT_EQ(img.width, 16u);
   EXPECT_EQ(img.height, 16u);
   EXPECT_EQ(img.pixels.size(), 16u * 16u * img.channels);
+}
+
+// Found by tests/fuzz/image_fuzz.cpp (corpus/image/ub_png_empty_first_idat.png): stb_image
+// 2.27 reads an empty first IDAT chunk to a null pointer plus zero (undefined in C). Empty
+// IDAT chunks hold nothing and are left out before stb sees the file: the image is the same.
+TEST(ImageIo, EmptyIdatChunksAreSkipped) {
+  const fs::path path = temp_dir() / "idat.png";
+  const Image original = gradient(7, 5, 3);
+  write_png(path, original);
+  const std::vector<std::uint8_t> written = file_bytes(path);
+  EXPECT_TRUE(png_without_empty_idat(written).empty());  // nothing to leave out
+  std::vector<std::uint8_t> png = written;
+  const std::uint8_t empty_idat[] = {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xaf, 0x06, 0x1e};
+  const auto ihdr_end = png.begin() + 8 + 12 + 13;  // signature, then IHDR's 13 bytes
+  png.insert(ihdr_end, std::begin(empty_idat), std::end(empty_idat));
+  png.insert(png.end() - 12, std::begin(empty_idat), std::end(empty_idat));  // and one before IEND
+  EXPECT_EQ(png_without_empty_idat(png), written);
+  const Image img = decode_image(png, "idat.png");
+  EXPECT_EQ(img.width, original.width);
+  EXPECT_EQ(img.height, original.height);
+  EXPECT_EQ(img.pixels, original.pixels);
 }
 
 TEST(ImageIo, ErrorsNameTheFile) {

@@ -97,6 +97,9 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name)
   const std::string problem = bytes[0] == 0x89 ? png_chunk_problem(bytes)
                               : bytes[0] == 0xff ? jpeg_huffman_problem(bytes) : std::string();
   if (!problem.empty()) unreadable(name, problem);
+  std::vector<std::uint8_t> cleaned;  // without empty IDAT chunks, where it has any
+  if (bytes[0] == 0x89) cleaned = png_without_empty_idat(bytes);
+  if (!cleaned.empty()) bytes = cleaned;
   const int len = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
   // The header alone first, so that no huge image is ever allocated.
