@@ -17,14 +17,6 @@
 namespace ptn::nn {
 namespace {
 
-std::vector<float> random_floats(std::size_t n, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> dist(-1.0f, 1.0f);
-  std::vector<float> v(n);
-  for (auto& x : v) x = dist(rng);
-  return v;
-}
-
 std::vector<double> wide(const std::vector<float>& v) { return {v.begin(), v.end()}; }
 
 // A tensor filled with random values, remembered on the host for the reference.
@@ -203,6 +195,19 @@ void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out
 }
 
 }  // namespace
+
+std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float lo, float hi) {
+  std::mt19937 rng(seed);
+  std::vector<float> v(n);
+  for (auto& x : v) {
+    // What libstdc++'s uniform_real_distribution<float> computes, the same bits, without
+    // the long-double logarithm its generate_canonical takes for every value.
+    float u = static_cast<float>(rng()) / 4294967296.0f;
+    if (u >= 1.0f) u = std::nextafter(1.0f, 0.0f);
+    x = u * (hi - lo) + lo;
+  }
+  return v;
+}
 
 double relative_l2_error(const std::vector<float>& got, const std::vector<double>& want) {
   double num = 0, den = 0;

@@ -18,6 +18,11 @@ struct KernelCheck {
   bool passed() const { return error <= tolerance; }
 };
 
+// Deterministic pseudo-random floats in [lo, hi) from std::mt19937(seed), for the checks and
+// the tests: the values std::uniform_real_distribution<float> gives with libstdc++, at a
+// fraction of the cost (its logarithm per value was a third of some sanitizer-build tests).
+std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float lo = -1.0f, float hi = 1.0f);
+
 // Relative L2 error of a device result against a double-precision reference.
 double relative_l2_error(const std::vector<float>& got, const std::vector<double>& want);
 

@@ -82,9 +82,12 @@ add_subdirectory(export)
 add_subdirectory(infer)
 
 # ptn-train end to end: interrupted and resumed runs agree bit for bit; one-line errors.
+# COST: seconds each took on the 2-vCPU VM. A clean build has no timings of earlier runs,
+# and ctest would start these long tests last, in file order, and wait for them at the end.
 add_test(NAME ptn_train_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_cli.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
-set_tests_properties(ptn_train_resume PROPERTIES TIMEOUT 600)
+set_tests_properties(ptn_train_resume PROPERTIES TIMEOUT 600 COST 26)
 add_test(NAME ptn_train_learns COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_learns.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
+set_tests_properties(ptn_train_learns PROPERTIES COST 20)
 add_test(NAME ptn_train_error_no_data COMMAND ${expect} "/nonexistent/train.ptnd"
   $<TARGET_FILE:ptn-train> --data /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
 add_test(NAME ptn_train_error_nothing_to_resume COMMAND ${expect} "no readable checkpoint to resume"
@@ -95,7 +98,7 @@ add_test(NAME ptn_train_error_bad_loss COMMAND ${expect} "--loss must be proj, c
 # Reliability end to end: every program's bad-input errors, and ptn-train killed and resumed.
 add_test(NAME bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn-eval> $<TARGET_FILE:ptn-predict>)
-set_tests_properties(bad_input PROPERTIES TIMEOUT 300)
+set_tests_properties(bad_input PROPERTIES TIMEOUT 300 COST 65)
 add_test(NAME kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn_check_run>)
-set_tests_properties(kill_resume PROPERTIES TIMEOUT 400)
+set_tests_properties(kill_resume PROPERTIES TIMEOUT 400 COST 91)

@@ -1,6 +1,7 @@
 // Buffers: round trips of odd sizes through mapped memory and through staging,
 // block sub-allocation, and the out-of-memory error.
 #include <cstring>
+#include <random>
 
 #include "runtime/error.h"
 #include "vk_test.h"

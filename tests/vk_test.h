@@ -7,7 +7,6 @@
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -64,14 +63,7 @@ class VkTest : public ::testing::Test {
   std::unique_ptr<rt::Context> ctx_;
 };
 
-// Deterministic pseudo-random floats in [lo, hi).
-inline std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float lo = -1.0f, float hi = 1.0f) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> dist(lo, hi);
-  std::vector<float> v(n);
-  for (auto& x : v) x = dist(rng);
-  return v;
-}
+using nn::random_floats;
 
 // Relative L2 error of a device result against a double-precision reference.
 inline double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {
