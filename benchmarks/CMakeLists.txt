@@ -7,7 +7,10 @@ ptn_embed_shaders(ptn-bench-runtime NAMESPACE ptn::bench_shaders SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/empty.comp
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ssbo.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_ubo.comp
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_texel.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/load_texel4.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/share_b.comp
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fma_tile.comp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fma_tile.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stream_ssbo.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stream_texel_in.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stream_texel_out.comp ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stream_texel_out1.comp
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/stream_u64.comp)
 target_link_libraries(ptn-bench-runtime PRIVATE ptn_nn benchmark::benchmark ptn_warnings)
 
 if(PTN_BUILD_TESTS)

@@ -205,6 +205,40 @@ void BM_FmaTile(benchmark::State& state) {
 }
 BENCHMARK(BM_FmaTile)->Arg(4)->Arg(8)->Arg(16)->Apply(repeated);
 
+// y = 2 x over 16 MiB, 64 invocations a workgroup, by how floats are loaded and stored:
+// 0 storage vec4 / storage vec4; 1 rgba32f texel / storage vec4; 2 rgba32f texel /
+// rgba32f texel; 3 rgba32f texel / 4 r32f texels; 4 rgba32f texel / u64vec2; 5 two
+// rgba32f texels / u64vec4 (shaders/stream.glsl's CPU build); 6 its stores alone (half
+// the bytes); 7 its loads alone (half the bytes). GB_per_s counts the bytes moved.
+void BM_Stream(benchmark::State& state) {
+  rt::Context& ctx = context();
+  constexpr std::uint32_t kFloats = 4u << 20;
+  const auto mode = static_cast<std::uint32_t>(state.range(0));
+  if (mode >= 4 && !ctx.info().shader_int64) {
+    state.SkipWithError("the device has no 64-bit integers");
+    return;
+  }
+  rt::KernelSpec spec;
+  spec.workgroup = {64, 1, 1};
+  if (mode >= 4) spec.constants = {{3, mode - 4}};
+  const rt::ShaderCode* const shaders[] = {&ptn::bench_shaders::stream_ssbo, &ptn::bench_shaders::stream_texel_in,
+                                            &ptn::bench_shaders::stream_texel_out, &ptn::bench_shaders::stream_texel_out1};
+  const rt::Kernel& k = ctx.kernel(mode >= 4 ? ptn::bench_shaders::stream_u64 : *shaders[mode], spec);
+  rt::Buffer x = ctx.buffer(kFloats * 4, rt::MemoryKind::Device, "x");
+  rt::Buffer y = ctx.buffer(kFloats * 4, rt::MemoryKind::Device, "y");
+  ctx.upload(x, std::vector<float>(kFloats, 1.0f));
+  rt::Graph graph(ctx);
+  const std::uint32_t floats_per_invocation = mode >= 5 ? 8 : 4;
+  graph.dispatch(k, {kFloats / floats_per_invocation / 64, 1, 1}, {rt::in(x), rt::out(y)});
+  const double total = timed_replays(graph, state);
+  const double bytes = (mode >= 6 ? 4.0 : 8.0) * kFloats;
+  static const char* const kLabels[] = {"storage/storage", "texel4/storage",   "texel4/texel4", "texel4/texel",
+                                        "texel4/u64vec2",  "2 texel4/u64vec4", "u64vec4 stores", "2 texel4 loads"};
+  state.SetLabel(kLabels[mode]);
+  if (total > 0) state.counters["GB_per_s"] = bytes * state.iterations() / total * 1e-9;
+}
+BENCHMARK(BM_Stream)->DenseRange(0, 7)->Apply(repeated);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 
@@ -59,10 +60,9 @@ void activation_forward(rt::Graph& graph, Activation f, const TensorView& x, con
   check_shape("activation_forward", "x", x, x.shape);
   if (!in_place_or_disjoint(x.view, y.view, x.bytes()))
     throw rt::Error("activation_forward: x and y overlap without being the same view");
-  const auto n = static_cast<std::uint32_t>(x.numel());
-  const rt::Kernel& k = graph.context().kernel(shaders::activation_forward, spec_for(graph.context(), f));
-  graph.dispatch(k, k.groups_for({(n + 3) / 4, 1, 1}), {rt::in(x.view), rt::out(y.view)}, shader::ActivationPush{n},
-                 {1.0 * n, 8.0 * n}, std::string("activation_forward ") + to_string(f));
+  stream(graph, shaders::activation_forward, shaders::activation_forward_cpu, spec_for(graph.context(), f), x.numel(),
+         {{rt::in(x.view)}, {rt::out(y.view)}}, shader::ActivationPush{0}, {1, 8},
+         std::string("activation_forward ") + to_string(f));
 }
 
 void activation_backward(rt::Graph& graph, Activation f, const TensorView& y, const TensorView& dy,
@@ -72,10 +72,9 @@ void activation_backward(rt::Graph& graph, Activation f, const TensorView& y, co
   check_shape("activation_backward", "dx", dx, y.shape);
   if (!in_place_or_disjoint(dx.view, y.view, y.bytes()) || !in_place_or_disjoint(dx.view, dy.view, y.bytes()))
     throw rt::Error("activation_backward: dx overlaps y or dy without being the same view");
-  const auto n = static_cast<std::uint32_t>(y.numel());
-  const rt::Kernel& k = graph.context().kernel(shaders::activation_backward, spec_for(graph.context(), f));
-  graph.dispatch(k, k.groups_for({(n + 3) / 4, 1, 1}), {rt::in(y.view), rt::in(dy.view), rt::out(dx.view)},
-                 shader::ActivationPush{n}, {2.0 * n, 12.0 * n}, std::string("activation_backward ") + to_string(f));
+  stream(graph, shaders::activation_backward, shaders::activation_backward_cpu, spec_for(graph.context(), f),
+         y.numel(), {{rt::in(y.view)}, {rt::in(dy.view)}, {rt::out(dx.view)}}, shader::ActivationPush{0}, {2, 12},
+         std::string("activation_backward ") + to_string(f));
 }
 
 void activation_forward_reference(Activation f, std::span<const double> x, std::span<double> y) {

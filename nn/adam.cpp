@@ -5,15 +5,12 @@
 #include <string>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
 namespace {
-
-rt::BufferView part(const TensorView& t, std::uint64_t first, std::uint64_t count) {
-  return {t.view.buffer, t.view.offset + first * sizeof(float), count * sizeof(float)};
-}
 
 double step_size(const AdamConfig& c, std::uint32_t step) {
   const double bc1 = 1 - std::pow(double(c.beta1), step), bc2 = 1 - std::pow(double(c.beta2), step);
@@ -40,7 +37,7 @@ void adam_write_step(rt::Context& context, rt::BufferView hyper, const AdamConfi
 }
 
 void adam(rt::Graph& graph, const TensorView& param, const TensorView& grad, const TensorView& m, const TensorView& v,
-          rt::BufferView hyper, WeightDecay decay) {
+          rt::BufferView hyper, rt::BufferView nonfinite, WeightDecay decay) {
   check_shape("adam", "grad", grad, grad.shape);
   check_shape("adam", "param", param, grad.shape);
   check_shape("adam", "m", m, grad.shape);
@@ -48,23 +45,15 @@ void adam(rt::Graph& graph, const TensorView& param, const TensorView& grad, con
   if (hyper.size < kAdamHyperBytes)
     throw rt::Error("adam: the hyperparameter buffer holds " + std::to_string(hyper.size) + " bytes, " +
                     std::to_string(kAdamHyperBytes) + " needed");
-  rt::Context& context = graph.context();
-  const rt::Limits& limits = context.limits();
-  rt::KernelSpec spec = elementwise_spec(context);
+  if (nonfinite.size < sizeof(std::uint32_t)) throw rt::Error("adam: no room for the non-finite flag");
+  rt::KernelSpec spec = elementwise_spec(graph.context());
   spec.constants = {{3, decay == WeightDecay::Decoupled ? 1u : 0u}};
-  const rt::Kernel& k = context.kernel(shaders::adam, spec);
-  // Launches of at most maxStorageBufferRange bytes per view, each starting at an aligned
-  // offset that is also a whole number of vec4s.
-  const std::uint64_t align = std::max<std::uint64_t>(4 * sizeof(float), limits.min_storage_buffer_offset_alignment);
-  const std::uint64_t chunk = limits.max_storage_buffer_range / align * align / sizeof(float);
   const rt::BufferView h{hyper.buffer, hyper.offset, kAdamHyperBytes};
-  for (std::uint64_t first = 0; first < grad.numel(); first += chunk) {
-    const auto n = static_cast<std::uint32_t>(std::min(chunk, grad.numel() - first));
-    graph.dispatch(k, k.groups_for({(n + 3) / 4, 1, 1}),  // four floats per invocation
-                   {rt::in(h), rt::in(part(grad, first, n)), rt::inout(part(param, first, n)),
-                    rt::inout(part(m, first, n)), rt::inout(part(v, first, n))},
-                   shader::AdamPush{n}, {14.0 * n, 28.0 * n});
-  }
+  const rt::BufferView flag{nonfinite.buffer, nonfinite.offset, sizeof(std::uint32_t)};
+  stream(graph, shaders::adam, shaders::adam_cpu, spec, grad.numel(),
+         {{rt::in(h), false}, {rt::in(grad.view)}, {rt::in(param.view)}, {rt::in(m.view)}, {rt::in(v.view)},
+          {rt::out(param.view)}, {rt::out(m.view)}, {rt::out(v.view)}, {rt::inout(flag), false}},
+         shader::AdamPush{0}, {14, 28}, "adam");
 }
 
 void adam_reference(const AdamConfig& config, WeightDecay decay, std::uint32_t step, std::span<const double> grad,

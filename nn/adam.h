@@ -36,9 +36,11 @@ shader::AdamHyper adam_hyper(const AdamConfig& config, std::uint32_t step);
 void adam_write_step(rt::Context& context, rt::BufferView hyper, const AdamConfig& config, std::uint32_t step);
 
 // Adds the launches updating param, m and v (all of grad's shape) in place, reading
-// hyper. Views beyond maxStorageBufferRange are updated in several launches.
+// hyper (nn/stream.h: several launches where views exceed a device's ranges). Where a
+// new parameter is NaN or Inf, the uint at `nonfinite` is set to 1 (never cleared here):
+// the check for diverged weights, without another pass over them.
 void adam(rt::Graph& graph, const TensorView& param, const TensorView& grad, const TensorView& m, const TensorView& v,
-          rt::BufferView hyper, WeightDecay decay = WeightDecay::L2);
+          rt::BufferView hyper, rt::BufferView nonfinite, WeightDecay decay = WeightDecay::L2);
 
 // CPU reference in double: step `step` over every element.
 void adam_reference(const AdamConfig& config, WeightDecay decay, std::uint32_t step, std::span<const double> grad,

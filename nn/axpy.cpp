@@ -1,6 +1,7 @@
 #include "nn/axpy.h"
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "shaders/axpy.h"
 
@@ -9,9 +10,12 @@ namespace ptn::nn {
 void axpy(rt::Graph& graph, float alpha, rt::BufferView x, rt::BufferView y, std::uint32_t count) {
   check_floats("axpy", "x", x, count);
   check_floats("axpy", "y", y, count);
-  const rt::Kernel& k = graph.context().kernel(shaders::axpy, elementwise_spec(graph.context()));
-  graph.dispatch(k, k.groups_for({count, 1, 1}), {rt::in(x), rt::inout(y)}, shader::AxpyPush{count, alpha},
-                 {2.0 * count, 12.0 * count});
+  // y is read and written in place; x overlapping it would let one invocation read
+  // another's result.
+  if (x.buffer == y.buffer && x.offset < y.offset + count * sizeof(float) && y.offset < x.offset + count * sizeof(float))
+    throw rt::Error("axpy: x and y overlap");
+  stream(graph, shaders::axpy, shaders::axpy_cpu, elementwise_spec(graph.context()), count,
+         {{rt::in(x)}, {rt::in(y)}, {rt::out(y)}}, shader::AxpyPush{0, alpha}, {2, 12}, "axpy");
 }
 
 void axpy_reference(float alpha, std::span<const float> x, std::span<float> y) {

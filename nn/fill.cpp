@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "shaders/fill.h"
 
@@ -10,9 +11,8 @@ namespace ptn::nn {
 
 void fill(rt::Graph& graph, rt::BufferView y, std::uint32_t count, float value) {
   check_floats("fill", "y", y, count);
-  const rt::Kernel& k = graph.context().kernel(shaders::fill, elementwise_spec(graph.context()));
-  graph.dispatch(k, k.groups_for({count, 1, 1}), {rt::out(y)}, shader::FillPush{count, value},
-                 {0, 4.0 * count});
+  stream(graph, shaders::fill, shaders::fill_cpu, elementwise_spec(graph.context()), count, {{rt::out(y)}},
+         shader::FillPush{0, value}, {0, 4}, "fill");
 }
 
 void fill_reference(std::span<float> y, float value) { std::fill(y.begin(), y.end(), value); }

@@ -171,10 +171,11 @@ void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out
   ctx.upload(m.buffer(), std::vector<float>(n, 0.0f));
   ctx.upload(v.buffer(), std::vector<float>(n, 0.0f));
   rt::Buffer hyper = ctx.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
+  rt::Buffer nonfinite = ctx.buffer(sizeof(std::uint32_t), rt::MemoryKind::Device, "nonfinite");
   const AdamConfig config;
   adam_write_step(ctx, hyper, config, 1);
   rt::Graph g(ctx);
-  adam(g, param.tensor, grad.tensor, m, v, hyper);
+  adam(g, param.tensor, grad.tensor, m, v, hyper, nonfinite);
   activation_forward(g, Activation::Tanh, x.tensor, y);
   activation_backward(g, Activation::Tanh, y, x.tensor, dx);
   const rt::BufferView counts = g.scratch(2 * 3 * sizeof(std::uint32_t), "counts");

@@ -1,6 +1,7 @@
 #include "nn/scale.h"
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 #include "shaders/scale.h"
@@ -13,10 +14,8 @@ void scale(rt::Graph& graph, const TensorView& x, const TensorView& y, float alp
   // A partial overlap would let one invocation overwrite another's input.
   if (!in_place_or_disjoint(x.view, y.view, x.bytes()))
     throw rt::Error("scale: x and y overlap without being the same view; pass one view for in place");
-  const auto n = static_cast<std::uint32_t>(x.numel());
-  const rt::Kernel& k = graph.context().kernel(shaders::scale, elementwise_spec(graph.context()));
-  graph.dispatch(k, k.groups_for({(n + 3) / 4, 1, 1}), {rt::in(x.view), rt::out(y.view)}, shader::ScalePush{n, alpha},
-                 {1.0 * n, 8.0 * n});
+  stream(graph, shaders::scale, shaders::scale_cpu, elementwise_spec(graph.context()), x.numel(),
+         {{rt::in(x.view)}, {rt::out(y.view)}}, shader::ScalePush{0, alpha}, {1, 8}, "scale");
 }
 
 void scale_reference(float alpha, std::span<const float> x, std::span<float> y) {

@@ -1,24 +1,15 @@
 #include "nn/train_step.h"
 
+#include <cstring>
+
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
-#include "nn/reduce_sum.h"
 #include "runtime/error.h"
 
 namespace ptn::nn {
 namespace {
 
 constexpr std::uint64_t kLossStride = 256;
-
-// The parameters in pieces no descriptor range exceeds, each starting on a 256-byte
-// boundary (Vulkan's largest minStorageBufferOffsetAlignment): {first, count} in floats.
-std::vector<std::pair<std::uint64_t, std::uint32_t>> parameter_pieces(const rt::Context& context, std::uint64_t size) {
-  const std::uint64_t piece = context.limits().max_storage_buffer_range / kLossStride * kLossStride / sizeof(float);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> pieces;
-  for (std::uint64_t first = 0; first < size; first += piece)
-    pieces.emplace_back(first, static_cast<std::uint32_t>(std::min(piece, size - first)));
-  return pieces;
-}
 
 std::vector<std::uint32_t> chosen_views(const TrainConfig& c) {
   std::vector<std::uint32_t> v = c.views;
@@ -50,14 +41,15 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
   argmax_ = context.buffer(numel(silhouettes_.shape()) * sizeof(std::uint32_t), rt::MemoryKind::Device, "argmax");
   scratch_ = context.buffer(perspective_projection_backward_scratch_bytes(model.volume().shape()),
                             rt::MemoryKind::Device, "projection scratch");
-  // The two loss values and the parameter sums 256 bytes apart: any device can bind each
-  // on its own.
-  const auto pieces = parameter_pieces(context, model.parameters().size());
-  losses_ = context.buffer((2 + pieces.size()) * kLossStride, rt::MemoryKind::Device, "losses");
-  context.upload(losses_, std::vector<float>((2 + pieces.size()) * kLossStride / sizeof(float), 0.0f));
+  // The two loss values and Adam's non-finite flag 256 bytes apart: any device can bind
+  // each on its own.
+  losses_ = context.buffer(3 * kLossStride, rt::MemoryKind::Device, "losses");
+  context.upload(losses_, std::vector<float>(3 * kLossStride / sizeof(float), 0.0f));
   hyper_ = context.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "adam hyperparameters");
   if (config.lambda_proj == 0 && config.lambda_vol == 0) throw rt::Error("both loss weights are zero");
 
+  const rt::BufferView nonfinite = losses_.view(2 * kLossStride, sizeof(std::uint32_t));
+  graph_.fill(nonfinite, 0, "clear the non-finite flag");
   // encode, decode
   model.record_forward(graph_);
   // project, losses: d loss / d volume lands in the model's volume gradient
@@ -82,15 +74,8 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
     const std::uint64_t bytes = (p.size() - first) * sizeof(float), at = first * sizeof(float);
     const Shape shape{static_cast<std::uint32_t>(p.size() - first)};
     auto part = [&](const TensorView& t) { return TensorView{t.view.buffer->view(t.view.offset + at, bytes), shape}; };
-    adam(graph_, part(p.all_values()), part(p.all_grads()), part(p.all_m()), part(p.all_v()), hyper_, config.decay);
-  }
-  // A cheap check for NaN and Inf in the weights: sums over all of them, in pieces.
-  const rt::BufferView values = model.parameters().all_values().view;
-  const rt::BufferView scratch = graph_.scratch(reduce_sum_scratch_bytes(context, pieces.front().second), "parameter sum scratch");
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const auto [first, count] = pieces[i];
-    reduce_sum(graph_, values.buffer->view(values.offset + first * sizeof(float), count * sizeof(float)), count, scratch,
-               losses_.view((2 + i) * kLossStride, sizeof(float)));
+    adam(graph_, part(p.all_values()), part(p.all_grads()), part(p.all_m()), part(p.all_v()), hyper_, nonfinite,
+         config.decay);
   }
 }
 
@@ -99,9 +84,9 @@ StepLosses TrainStep::run(std::uint32_t step) {
   graph_.run();
   const std::vector<float> l = context_.download<float>(losses_);
   constexpr std::size_t stride = kLossStride / sizeof(float);
-  StepLosses out{l[0], l[stride], 0};
-  for (std::size_t at = 2 * stride; at < l.size(); at += stride) out.parameter_sum += l[at];
-  return out;
+  std::uint32_t flag = 0;
+  std::memcpy(&flag, &l[2 * stride], sizeof flag);
+  return {l[0], l[stride], flag == 0};
 }
 
 }  // namespace ptn::nn

@@ -29,9 +29,8 @@ struct TrainConfig {
 
 struct StepLosses {
   float projection = 0, volume = 0;
-  // The sum of every parameter after the step: not finite iff a weight became NaN or
-  // Inf (or they grew past 3e38 together), found within the step that did it.
-  float parameter_sum = 0;
+  // False when Adam made a weight NaN or Inf in this step (nn/adam.h).
+  bool parameters_finite = true;
   float total() const { return projection + volume; }
 };
 

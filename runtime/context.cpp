@@ -43,7 +43,10 @@ Context::Context(ContextOptions options) {
   queue_info.pQueuePriorities = &priority;
   std::vector<const char*> extensions;
   if (info_.portability_subset) extensions.push_back("VK_KHR_portability_subset");
+  VkPhysicalDeviceFeatures enabled{};
+  enabled.shaderInt64 = info_.shader_int64 ? VK_TRUE : VK_FALSE;  // the stream kernels' CPU build stores 64-bit words
   VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  device_info.pEnabledFeatures = &enabled;
   device_info.queueCreateInfoCount = 1;
   device_info.pQueueCreateInfos = &queue_info;
   device_info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());

@@ -98,6 +98,9 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   lim.max_subgroup_size = info.subgroup_size_control ? sizectl.maxSubgroupSize : subgroup.subgroupSize;
   info.subgroup_arithmetic = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                              (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
+  VkPhysicalDeviceFeatures features{};
+  vkGetPhysicalDeviceFeatures(device, &features);
+  info.shader_int64 = features.shaderInt64 == VK_TRUE;
   info.subgroup_shuffle = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                           (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT);
   info.timestamp_period_ns = l.timestampPeriod;
@@ -137,7 +140,7 @@ std::string describe(const DeviceInfo& info) {
     << " B\n"
     << "   subgroup size " << l.subgroup_size << " (" << l.min_subgroup_size << ".." << l.max_subgroup_size << ")"
     << (info.subgroup_arithmetic ? ", arithmetic" : ", no arithmetic")
-    << (info.subgroup_shuffle ? ", shuffle" : ", no shuffle") << ", timestamps "
+    << (info.subgroup_shuffle ? ", shuffle" : ", no shuffle") << (info.shader_int64 ? ", int64" : "") << ", timestamps "
     << (info.timestamp_valid_bits ? std::to_string(info.timestamp_period_ns) + " ns/tick" : std::string("none"))
     << "\n   memory:";
   for (const auto& h : info.heaps)

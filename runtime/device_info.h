@@ -28,6 +28,7 @@ struct DeviceInfo {
   bool subgroup_arithmetic = false;     // compute stage supports subgroupAdd and friends
   bool subgroup_shuffle = false;        // compute stage supports subgroupShuffle
   bool subgroup_size_control = false;
+  bool shader_int64 = false;            // 64-bit integers in shaders (enabled when present)
   bool portability_subset = false;      // VK_KHR_portability_subset (MoltenVK) must be enabled
   Limits limits;
   std::vector<MemoryHeapInfo> heaps;

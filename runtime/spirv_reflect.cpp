@@ -151,7 +151,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     const std::uint32_t block = ptr->second.operands[1];
     std::uint32_t texel_floats = 0;
     if (v.storage == StorageUniformConstant) {
-      // A readonly imageBuffer declared r32f or rgba32f is the one opaque binding this runtime knows.
+      // An imageBuffer declared r32f or rgba32f is the one opaque binding this runtime knows.
       auto image = m.types.find(block);
       const bool buffer_image = image != m.types.end() && image->second.op == OpTypeImage &&
                                 image->second.operands.size() >= 7 && image->second.operands[1] == DimBuffer;
@@ -179,8 +179,6 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     b.uniform = v.storage == StorageUniform && !buffer_block;
     b.texel_floats = texel_floats;
     b.writable = !b.uniform && !decs.count(DecNonWritable) && !all_members_have(m, block, DecNonWritable);
-    if (b.texel_floats && b.writable)
-      throw fail("binding " + std::to_string(b.binding) + ": an imageBuffer must be declared readonly");
     b.readable = !decs.count(DecNonReadable) && !all_members_have(m, block, DecNonReadable);
     out.bindings.push_back(b);
   }

@@ -15,7 +15,7 @@ struct BindingInfo {
   std::uint32_t binding = 0;
   std::string name;       // the block's instance name, else its type name
   bool uniform = false;   // uniform block (else storage buffer)
-  // A readonly imageBuffer (a storage texel buffer): its floats per texel, 1 (r32f) or 4
+  // An imageBuffer (a storage texel buffer): its floats per texel, 1 (r32f) or 4
   // (rgba32f); 0 for buffer blocks.
   std::uint32_t texel_floats = 0;
   bool readable = true;   // false: declared writeonly

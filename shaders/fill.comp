@@ -1,13 +1,13 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// y = value, one element per invocation.
+// y = value (stream.glsl).
 #include "kernel.glsl"
+#include "stream.glsl"
 #include "fill.h"
 
 PTN_PUSH(FillPush)
-layout(binding = 0) writeonly buffer Y { float y[]; };
+PTN_STREAM_OUT(0, y);
 
-void main() {
-  const uint i = PTN_GLOBAL_ID.x;
-  if (i < pc.p.count) y[i] = pc.p.value;
-}
+vec4 value4(uint t) { return vec4(pc.p.value); }
+float value1(uint e) { return pc.p.value; }
+PTN_STREAM_MAIN(y)

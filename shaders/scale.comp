@@ -1,21 +1,14 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// y = alpha * x, four floats per invocation as in activation_forward.comp. x and y may
-// be the same view (in place): each invocation reads its floats before writing them.
+// y = alpha * x (stream.glsl). x and y may be the same view (in place).
 #include "kernel.glsl"
+#include "stream.glsl"
 #include "scale.h"
 
 PTN_PUSH(ScalePush)
-layout(binding = 0) readonly buffer X { float x[]; };
-layout(binding = 0) readonly buffer X4 { vec4 x4[]; };
-layout(binding = 1) writeonly buffer Y { float y[]; };
-layout(binding = 1) writeonly buffer Y4 { vec4 y4[]; };
+PTN_STREAM_IN(0, x);
+PTN_STREAM_OUT(1, y);
 
-void main() {
-  const uint i = PTN_GLOBAL_ID.x;
-  if (4 * i + 4 <= pc.p.count) {
-    y4[i] = pc.p.alpha * x4[i];
-  } else {
-    for (uint e = 4 * i; e < pc.p.count; ++e) y[e] = pc.p.alpha * x[e];
-  }
-}
+vec4 value4(uint t) { return pc.p.alpha * PTN_LOAD4(x, t); }
+float value1(uint e) { return pc.p.alpha * PTN_LOAD1(x, e); }
+PTN_STREAM_MAIN(y)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "nn/adam.h"
+#include "nn/stream.h"
 #include "vk_test.h"
 
 namespace ptn::test {
@@ -15,14 +16,16 @@ using nn::WeightDecay;
 
 struct Adam {
   nn::Tensor param, grad, m, v;
-  rt::Buffer hyper;
+  rt::Buffer hyper, nonfinite;
 };
 
 class AdamTest : public VkTest {
  protected:
   Adam make(rt::Context& c, const nn::Shape& s, const std::vector<float>& p0) {
     Adam a{{c, s, "param"}, {c, s, "grad"}, {c, s, "m"}, {c, s, "v"},
-           c.buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper")};
+           c.buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper"),
+           c.buffer(sizeof(std::uint32_t), rt::MemoryKind::Device, "nonfinite")};
+    c.upload(a.nonfinite, std::vector<std::uint32_t>{0});
     c.upload(a.param.buffer(), p0);
     c.upload(a.m.buffer(), std::vector<float>(p0.size(), 0.0f));
     c.upload(a.v.buffer(), std::vector<float>(p0.size(), 0.0f));
@@ -35,7 +38,7 @@ class AdamTest : public VkTest {
     const std::size_t n = nn::numel(s);
     Adam a = make(c, s, random_floats(n, 1));
     rt::Graph g(c);
-    nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, decay);
+    nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, a.nonfinite, decay);
     if (launches) *launches = g.node_count();
     for (int t = 1; t <= steps; ++t) {
       c.upload(a.grad.buffer(), random_floats(n, 100 + t));
@@ -94,7 +97,7 @@ TEST_F(AdamTest, ChangingTheLearningRateBetweenReplaysTakesEffect) {
   const auto p0 = random_floats(n, 1), g1 = random_floats(n, 2), g2 = random_floats(n, 3), g3 = random_floats(n, 4);
   Adam a = make(ctx(), s, p0);
   rt::Graph g(ctx());
-  nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, WeightDecay::Decoupled);
+  nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, a.nonfinite, WeightDecay::Decoupled);
   g.record();
   nn::AdamConfig c = kConfig;
   auto p = to_double(p0);
@@ -128,28 +131,67 @@ TEST_F(AdamTest, WriteStepStoresTheStepAndItsBiasCorrections) {
   EXPECT_FLOAT_EQ(h.step_size, float(1e-4f * std::sqrt(1 - b2 * b2 * b2) / (1 - b1 * b1 * b1)));
 }
 
-// 50001 floats (195 KiB) under a 64 KiB storage buffer range: four launches, the last
-// ending in a partial vec4, and the same bits as one launch.
+// 50001 floats (195 KiB) under a 64 KiB storage buffer range: on lavapipe four launches
+// of the CPU build (the last of 848 floats) and one of the storage build for the last
+// float; under a texel limit of 1, four of the storage build, the last ending in a partial
+// vec4. Both give the same bits as one launch.
 TEST_F(AdamTest, LargeTensorsAreUpdatedInSeveralLaunches) {
-  rt::Context small(lowered("storage_buffer_range=64K"));
-  std::size_t launches = 0;
-  const nn::Shape s{50001};
-  const auto got = run(small, s, kConfig, WeightDecay::L2, 3, &launches);
-  EXPECT_EQ(launches, 4u);
-  EXPECT_EQ(got, run(ctx(), s, kConfig, WeightDecay::L2, 3));
-  expect_clean(small);
+  for (const auto& [limits, expected] : {std::pair{"storage_buffer_range=64K", 5u},
+                                          std::pair{"storage_buffer_range=64K,texel_buffer_elements=1", 4u}}) {
+    rt::Context small(lowered(limits));
+    std::size_t launches = 0;
+    const nn::Shape s{50001};
+    const auto got = run(small, s, kConfig, WeightDecay::L2, 3, &launches);
+    EXPECT_EQ(launches, expected) << limits;
+    EXPECT_EQ(got, run(ctx(), s, kConfig, WeightDecay::L2, 3)) << limits;
+    expect_clean(small);
+  }
 }
+
+// The flag is set where a new parameter is NaN or Inf (from a NaN or Inf gradient), in
+// the CPU build and in the storage build (the tail of 10007 floats, and under a texel
+// limit of 1), and left alone otherwise.
+TEST_F(AdamTest, NonFiniteParametersSetTheFlag) {
+  for (const char* limits : {"", "texel_buffer_elements=1"}) {
+    rt::Context c(lowered(limits));
+    for (const std::size_t at : {std::size_t{0}, std::size_t{5000}, std::size_t{10006}})
+      for (const float bad : {0.0f, NAN, INFINITY}) {
+        const std::size_t n = 10007;
+        Adam a = make(c, {static_cast<std::uint32_t>(n)}, random_floats(n, 1));
+        std::vector<float> grad = random_floats(n, 2);
+        grad[at] = bad == 0.0f ? grad[at] : bad;
+        c.upload(a.grad.buffer(), grad);
+        nn::adam_write_step(c, a.hyper, kConfig, 1);
+        rt::Graph g(c);
+        nn::adam(g, a.param, a.grad, a.m, a.v, a.hyper, a.nonfinite);
+        g.run();
+        const std::uint32_t want = bad == 0.0f ? 0u : 1u;
+        EXPECT_EQ(c.download<std::uint32_t>(a.nonfinite)[0], want) << limits << " at " << at << " " << bad;
+      }
+    expect_clean(c);
+  }
+}
+
+TEST_F(AdamTest, CpuBuildTakesTheBodyOnCpuDevices) {
+  nn::Tensor p(ctx(), {10007}, "p");
+  const bool cpu = ctx().info().type == "CPU" && ctx().info().shader_int64;
+  EXPECT_EQ(nn::stream_uses_cpu_build(ctx(), {{rt::in(p.buffer())}}, 10007), cpu);
+  rt::Context storage_only(lowered("texel_buffer_elements=1"));
+  nn::Tensor q(storage_only, {10007}, "q");
+  EXPECT_FALSE(nn::stream_uses_cpu_build(storage_only, {{rt::in(q.buffer())}}, 10007));
+}
+
 
 TEST_F(AdamTest, WrongArgumentsAreRejected) {
   nn::Tensor p(ctx(), {10}, "p"), g(ctx(), {10}, "g"), m(ctx(), {10}, "m"), v(ctx(), {2, 5}, "v");
   rt::Buffer hyper = ctx().buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
   rt::Buffer tiny = ctx().buffer(16, rt::MemoryKind::Device, "tiny");
   rt::Graph graph(ctx());
-  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, v, hyper); }), "adam: v has shape [2, 5], expected [10]");
+  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, v, hyper, tiny); }), "adam: v has shape [2, 5], expected [10]");
   // One ostringstream, not operator+ on strings: g++ 12 -O3 warns falsely (-Warray-bounds) there.
   std::ostringstream want;
   want << "adam: the hyperparameter buffer holds 16 bytes, " << nn::kAdamHyperBytes << " needed";
-  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, m, tiny); }), want.str());
+  EXPECT_EQ(error_of([&] { nn::adam(graph, p, g, m, m, tiny, tiny); }), want.str());
   EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {}, 0); }), "adam: steps are counted from 1");
   EXPECT_EQ(error_of([&] { nn::adam_write_step(ctx(), hyper, {.beta2 = 1.0f}, 1); }),
             "adam: betas must lie in [0, 1), got 0.900000 and 1.000000");

@@ -13,16 +13,28 @@
 namespace ptn::test {
 namespace {
 
+// axpy's y in place: bound as input 1 and output 2 (shaders/stream.glsl).
 TEST(Reflect, AxpyInterface) {
   const rt::ShaderInterface i = rt::reflect(shaders::axpy.span(), "axpy");
-  ASSERT_EQ(i.bindings.size(), 2u);
-  EXPECT_EQ(i.bindings[0].name, "X");
+  ASSERT_EQ(i.bindings.size(), 3u);
+  EXPECT_EQ(i.bindings[0].name.rfind("StreamIn", 0), 0u) << i.bindings[0].name;
   EXPECT_FALSE(i.bindings[0].writable);
-  EXPECT_TRUE(i.bindings[1].writable);
-  EXPECT_TRUE(i.bindings[1].readable);
+  EXPECT_FALSE(i.bindings[1].writable);
+  EXPECT_TRUE(i.bindings[2].writable);
+  EXPECT_FALSE(i.bindings[2].readable);
   EXPECT_EQ(i.push_constant_size, 16 + sizeof(shader::AxpyPush));
   EXPECT_EQ(i.spec_ids, (std::set<std::uint32_t>{0, 1, 2}));
   EXPECT_FALSE(i.uses_subgroup_arithmetic);
+}
+
+// The CPU build of a stream kernel reads rgba32f texels and writes storage buffers.
+TEST(Reflect, StreamCpuBuildBindsInputsAsTexelBuffers) {
+  const rt::ShaderInterface i = rt::reflect(shaders::axpy_cpu.span(), "axpy_cpu");
+  ASSERT_EQ(i.bindings.size(), 3u);
+  EXPECT_EQ(i.bindings[0].texel_floats, 4u);
+  EXPECT_EQ(i.bindings[1].texel_floats, 4u);
+  EXPECT_EQ(i.bindings[2].texel_floats, 0u);
+  EXPECT_FALSE(i.bindings[2].readable);
 }
 
 TEST(Reflect, FillAndReduceSumInterfaces) {
@@ -58,7 +70,7 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
 TEST(Reflect, RejectsWordsThatAreNotSpirv) {
   const std::uint32_t junk[] = {0xdeadbeef, 1, 2, 3, 4, 5};
   EXPECT_NE(error_of([&] { rt::reflect(junk, "junk"); }).find("shader 'junk': not SPIR-V"), std::string::npos);
-  std::vector<std::uint32_t> cut(shaders::axpy.words, shaders::axpy.words + shaders::axpy.word_count);
+  std::vector<std::uint32_t> cut(shaders::reduce_sum.words, shaders::reduce_sum.words + shaders::reduce_sum.word_count);
   cut.resize(cut.size() - 3);
   EXPECT_NE(error_of([&] { rt::reflect(cut, "cut"); }).find("truncated"), std::string::npos);
 }

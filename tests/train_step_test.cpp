@@ -7,7 +7,6 @@
 #include "nn/adam.h"
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
-#include "nn/reduce_sum.h"
 #include "nn/train_step.h"
 #include "vk_test.h"
 
@@ -208,30 +207,31 @@ TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
   EXPECT_FALSE(std::equal(start.begin(), start.begin() + d, a.begin())) << "the trained encoder did not change";
 }
 
-// A weight turned NaN or Inf shows in the step's parameter sum, also where the
-// parameters exceed one descriptor's range and are summed in pieces (f_dim 16's 9.5 MB
-// of parameters in two pieces of at most 8 MiB; its largest tensor, encoder.fc1's
-// weight, is 4 MiB).
-TEST_F(TrainStepTest, ParameterSumFindsNanAndInf) {
+// A weight turned NaN or Inf shows in the step's losses (Adam's flag), also where the
+// parameters exceed one descriptor's range and are updated in pieces (f_dim 16's 9.5 MB
+// of parameters under an 8 MiB range); a finite step clears the flag again.
+TEST_F(TrainStepTest, NonFiniteParametersAreFound) {
   for (const char* limits : {"", "storage_buffer_range=8M"}) {
     rt::ContextOptions options;
     options.validation = true;
     options.limits = rt::LimitOverrides::parse(limits);
     rt::Context context(options);
     nn::PtnModel model(context, {16, 1});
-    nn::TrainConfig config = comb(false);
-    nn::TrainStep step(context, model, config);
+    nn::TrainStep step(context, model, comb(true));
     const Parameters& p = model.parameters();
     std::vector<float> theta = spread_parameters(p, 61);
     context.upload(p.all_values().view, theta);
-    const std::vector<float> stored = context.download<float>(p.all_values().view);
-    const double sum = nn::reduce_sum_reference(stored);
-    EXPECT_NEAR(step.run(1).parameter_sum, sum, 1e-4 * std::abs(sum) + 1e-3) << limits;
+    EXPECT_TRUE(step.run(1).parameters_finite) << limits;
     for (const float bad : {NAN, INFINITY}) {
       theta[p.entry("decoder.deconv3.bias").offset] = bad;  // the last parameter: the last piece
       context.upload(p.all_values().view, theta);
-      EXPECT_FALSE(std::isfinite(step.run(1).parameter_sum)) << limits << " " << bad;
+      EXPECT_FALSE(step.run(1).parameters_finite) << limits << " " << bad;
     }
+    theta[p.entry("decoder.deconv3.bias").offset] = 0.0f;  // and Adam's state, NaN now
+    context.upload(p.all_values().view, theta);
+    context.upload(p.all_m().view, std::vector<float>(p.size(), 0.0f));
+    context.upload(p.all_v().view, std::vector<float>(p.size(), 0.0f));
+    EXPECT_TRUE(step.run(1).parameters_finite) << limits;
     EXPECT_TRUE(context.instance().take_validation_messages().empty()) << limits;
   }
 }

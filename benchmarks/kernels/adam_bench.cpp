@@ -21,9 +21,10 @@ void BM_adam(benchmark::State& state) {
   nn::Tensor p(ctx, s, "param"), g(ctx, s, "grad"), m(ctx, s, "m"), v(ctx, s, "v");
   for (nn::Tensor* t : {&p, &g, &m, &v}) ctx.upload(t->buffer(), std::vector<float>(t->numel(), 0.01f));
   rt::Buffer hyper = ctx.buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
+  rt::Buffer nonfinite = ctx.buffer(sizeof(std::uint32_t), rt::MemoryKind::Device, "nonfinite");
   nn::adam_write_step(ctx, hyper, {}, 1);
   rt::Graph graph(ctx);
-  nn::adam(graph, p, g, m, v, hyper, state.range(0) ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2);
+  nn::adam(graph, p, g, m, v, hyper, nonfinite, state.range(0) ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2);
   bench::run_timed(state, graph);
 }
 // Arg: 0 L2 weight decay (the original), 1 decoupled (AdamW).

@@ -5,7 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <map>
 #include <vector>
 
 #include "runtime/context.h"
@@ -17,6 +19,28 @@ namespace ptn::bench {
 inline rt::Context& context() {
   static rt::Context ctx;
   return ctx;
+}
+
+// GB/s (read + write) of a Graph::copy moving `bytes` in all (bytes / 2 copied, at most
+// 128 MiB), best of 5 replays after one untimed, measured once per size and process: the
+// memory speed a memory-bound kernel of that size is compared with.
+inline double copy_bandwidth(double bytes) {
+  static std::map<std::uint64_t, double> measured;
+  const std::uint64_t n = std::min<std::uint64_t>(128ull << 20, static_cast<std::uint64_t>(bytes / 2) / 16 * 16);
+  if (n == 0) return 0;
+  if (auto it = measured.find(n); it != measured.end()) return it->second;
+  rt::Buffer a = context().buffer(n, rt::MemoryKind::Device, "copy source");
+  rt::Buffer b = context().buffer(n, rt::MemoryKind::Device, "copy target");
+  rt::Graph g(context());
+  g.copy(a, b);
+  g.run();
+  double best = 0;
+  for (int i = 0; i < 5; ++i) {
+    g.run();
+    if (g.profile().empty()) return 0;
+    best = std::max(best, 2.0 * n / (g.profile().front().ms * 1e-3) * 1e-9);
+  }
+  return measured[n] = best;
 }
 
 // Replays `graph` once untimed (first-touch pages, lazily created objects), then once
@@ -43,6 +67,9 @@ inline void run_timed(benchmark::State& state, rt::Graph& graph) {
   if (seconds > 0) {
     state.counters["GFLOP_per_s"] = flops * 1e-9 / seconds;
     state.counters["GB_per_s"] = bytes * 1e-9 / seconds;
+    // The same bytes through Graph::copy, for the memory-bound kernels (docs/benchmarks.md).
+    const double copy = copy_bandwidth(bytes / static_cast<double>(state.iterations()));
+    if (copy > 0) state.counters["pct_of_copy"] = 100.0 * bytes * 1e-9 / seconds / copy;
   }
 }
 

@@ -203,7 +203,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     const nn::StepLosses losses = step.run(static_cast<std::uint32_t>(s + 1));
     filling.get();
     ++s;
-    if (!std::isfinite(losses.total()) || !std::isfinite(losses.parameter_sum)) {
+    if (!std::isfinite(losses.total()) || !losses.parameters_finite) {
       const std::string what = !std::isfinite(losses.total()) ? "the loss is " + std::to_string(losses.total())
                                                                : std::string("the weights hold NaN or Inf");
       const std::string kept = last_checkpoint.empty() ? std::string("no checkpoint was written yet")

@@ -1,0 +1,59 @@
+#include "nn/stream.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "runtime/error.h"
+
+namespace ptn::nn {
+namespace {
+
+// Bytes each launch's views must start on, in the storage build and the CPU build.
+std::uint64_t storage_alignment(const rt::Limits& l) {
+  return std::lcm<std::uint64_t>(4 * sizeof(float), std::max<std::uint64_t>(1, l.min_storage_buffer_offset_alignment));
+}
+std::uint64_t cpu_alignment(const rt::Limits& l) {
+  return std::lcm(std::lcm<std::uint64_t>(8 * sizeof(float), storage_alignment(l)),
+                  std::max<std::uint64_t>(1, l.min_texel_buffer_offset_alignment));
+}
+
+// Floats of each launch at most: a multiple of `align` bytes within `bytes`.
+std::uint64_t chunk_floats(std::uint64_t bytes, std::uint64_t align) { return bytes / align * align / sizeof(float); }
+
+}  // namespace
+
+std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
+                                          std::uint64_t count, bool allow_cpu) {
+  const rt::Limits& l = context.limits();
+  for (const StreamArg& a : args)
+    if (a.per_float && a.arg.view.size < count * sizeof(float))
+      throw rt::Error("stream kernel: a view holds " + std::to_string(a.arg.view.size / sizeof(float)) + " floats, " +
+                      std::to_string(count) + " needed");
+  // The CPU build where every per-float view starts aligned for it: its body ends on a
+  // boundary aligned for the storage build too, which takes the rest.
+  const std::uint64_t ca = cpu_alignment(l);
+  bool cpu = allow_cpu && context.info().type == "CPU" && context.info().shader_int64;
+  for (const StreamArg& a : args) cpu = cpu && (!a.per_float || a.arg.view.offset % ca == 0);
+  std::uint64_t body = 0;
+  std::vector<StreamLaunch> launches;
+  if (cpu) {
+    body = chunk_floats(count * sizeof(float), ca);
+    const std::uint64_t most =
+        chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range, 16ull * l.max_texel_buffer_elements), ca);
+    if (most == 0) body = 0;
+    for (std::uint64_t first = 0; first < body; first += most)
+      launches.push_back({true, first, static_cast<std::uint32_t>(std::min(most, body - first))});
+  }
+  const std::uint64_t most = chunk_floats(l.max_storage_buffer_range, storage_alignment(l));
+  for (std::uint64_t first = body; first < count; first += most)
+    launches.push_back({false, first, static_cast<std::uint32_t>(std::min(most, count - first))});
+  return launches;
+}
+
+bool stream_uses_cpu_build(const rt::Context& context, const std::vector<StreamArg>& args, std::uint64_t count) {
+  for (const StreamLaunch& l : stream_launches(context, args, count))
+    if (l.cpu) return true;
+  return false;
+}
+
+}  // namespace ptn::nn
