@@ -4,6 +4,7 @@ Adam as nn/train_step.* (docs/training.md), for side-by-side timing on one CPU a
 trying training recipes quickly.
 
   ptn_torch.py bench [--f-dim 64] [--batch 6] [--train-encoder] [--steps 5]
+  ptn_torch.py layers [--ours kernels.json] [--repeats 5]
   ptn_torch.py train --data DIR [--f-dim 16] [--lr 1e-3] [--steps 1000] ...
 
 Debian's python3-torch runs its GEMMs on whatever libblas.so.3 the alternatives pick;
@@ -195,6 +196,84 @@ def bench(args):
                           min_s=round(min(times), 4), objects_per_s=round(B / med, 2))))
 
 
+# The layers of benchmarks/kernels/{conv2d,conv_transpose3d,linear}_bench.cpp, batch 6:
+# (benchmark name, layer, kind, input shape, weight shape, stride, padding).
+LAYERS = [
+    ("BM_conv2d", "conv1", "conv2d", (6, 3, 64, 64), (64, 3, 5, 5), 2, 2),
+    ("BM_conv2d", "conv2", "conv2d", (6, 64, 32, 32), (128, 64, 5, 5), 2, 2),
+    ("BM_conv2d", "conv3", "conv2d", (6, 128, 16, 16), (256, 128, 5, 5), 2, 2),
+    ("BM_conv_transpose3d", "deconv1", "deconv3d", (6, 512, 3, 3, 3), (512, 256, 4, 4, 4), 1, 0),
+    ("BM_conv_transpose3d", "deconv2", "deconv3d", (6, 256, 6, 6, 6), (256, 96, 5, 5, 5), 2, 0),
+    ("BM_conv_transpose3d", "deconv3", "deconv3d", (6, 96, 15, 15, 15), (96, 1, 6, 6, 6), 2, 1),
+    ("BM_linear", "fc1", "linear", (6, 16384), (1024, 16384), 1, 0),
+    ("BM_linear", "fc2", "linear", (6, 1024), (1024, 1024), 1, 0),
+    ("BM_linear", "identity", "linear", (6, 1024), (512, 1024), 1, 0),
+    ("BM_linear", "decoder_fc", "linear", (6, 512), (13824, 512), 1, 0),
+]
+
+
+def layer_ops(kind, xs, ws, stride, pad):
+    """The three directions of one layer as ours computes them (forward with bias and
+    ReLU; backward-data from dy; backward-weight with the bias gradient), as callables."""
+    gen = torch.Generator().manual_seed(0)
+    x, w = torch.rand(xs, generator=gen), torch.rand(ws, generator=gen) * 0.01
+    out_c = ws[1] if kind == "deconv3d" else ws[0]
+    b = torch.zeros(out_c)
+    if kind == "linear":
+        dy = torch.rand(xs[0], ws[0], generator=gen)
+        return dict(forward=lambda: F.relu(F.linear(x, w, b)), backward_data=lambda: dy @ w,
+                    backward_weight=lambda: (dy.t() @ x, dy.sum(0)))
+    transposed = kind == "deconv3d"
+    conv = F.conv_transpose3d if transposed else F.conv2d
+    y = conv(x, w, b, stride, pad)
+    dy = torch.rand(y.shape, generator=gen)
+    n = len(xs) - 2
+    args = ([out_c], [stride] * n, [pad] * n, [1] * n, transposed, [0] * n, 1)
+    grad = torch.ops.aten.convolution_backward
+    return dict(forward=lambda: F.relu(conv(x, w, b, stride, pad)),
+                backward_data=lambda: grad(dy, x, w, *args, [True, False, False]),
+                backward_weight=lambda: grad(dy, x, w, *args, [False, True, True]))
+
+
+def ours_ms(path):
+    """Median ms per (benchmark, direction, layer) from ptn-bench-kernels' JSON output."""
+    out = {}
+    with open(path) as f:
+        for b in json.load(f)["benchmarks"]:
+            if b.get("aggregate_name") != "median":
+                continue
+            name = b["run_name"].split("/")  # BM_conv2d/forward/1/repeats:5/manual_time
+            out[(name[0], name[1], b.get("label", ""))] = b["real_time"] * {"ms": 1, "us": 1e-3, "ns": 1e-6}[b["time_unit"]]
+    return out
+
+
+def layers(args):
+    """Each layer and direction timed alone (median of --repeats after one warm-up); with
+    --ours, a table against ptn-bench-kernels' medians of the same layers."""
+    ours = ours_ms(args.ours) if args.ours else {}
+    if ours:
+        print("| layer | direction | ours ms | PyTorch ms | ours / PyTorch |\n|---|---|---:|---:|---:|")
+    with torch.no_grad():
+        for bench_name, layer, kind, xs, ws, stride, pad in LAYERS:
+            for direction, op in layer_ops(kind, xs, ws, stride, pad).items():
+                if (layer, direction) == ("conv1", "backward_data"):
+                    continue  # the input image needs no gradient, and ours has no benchmark of it
+                op()
+                times = []
+                for _ in range(args.repeats):
+                    t = time.perf_counter()
+                    op()
+                    times.append(time.perf_counter() - t)
+                ms = 1e3 * float(np.median(times))
+                mine = ours.get((bench_name, direction, layer))
+                if ours:
+                    ratio = f"{mine / ms:.2f}" if mine else ""
+                    print(f"| {layer} | {direction} | {mine:.2f} | {ms:.2f} | {ratio} |" if mine else
+                          f"| {layer} | {direction} | | {ms:.2f} | |")
+                else:
+                    print(json.dumps(dict(layer=layer, direction=direction, torch_ms=round(ms, 3))))
+
+
 def iou(pred, target):
     p, t = pred > 0.5, target > 0.5
     union = (p | t).sum(axis=(1, 2, 3))
@@ -264,6 +343,10 @@ def main():
     b.add_argument("--batch", type=int, default=6)
     b.add_argument("--steps", type=int, default=5)
     b.add_argument("--train-encoder", action="store_true")
+    lay = sub.add_parser("layers", help="time each conv and linear layer per direction")
+    lay.add_argument("--ours", help="ptn-bench-kernels --benchmark_out JSON to compare with")
+    lay.add_argument("--repeats", type=int, default=5)
+    lay.add_argument("--threads", type=int, default=2)
     t = sub.add_parser("train", help="train on a .ptnd dataset directory, report test IoU")
     t.add_argument("--data", required=True)
     t.add_argument("--f-dim", type=int, default=16)
@@ -283,7 +366,7 @@ def main():
         p.add_argument("--threads", type=int, default=2)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    bench(args) if args.command == "bench" else train(args)
+    dict(bench=bench, layers=layers, train=train)[args.command](args)
 
 
 if __name__ == "__main__":

@@ -1,12 +1,14 @@
 # Compiles GLSL compute shaders to SPIR-V at build time and embeds the words in a target.
 #
 #   ptn_embed_shaders(<target> NAMESPACE <c++ namespace> SOURCES a.comp b.comp ...
-#                     [TEXEL_SOURCES c.comp ...] [TEXEL4_SOURCES d.comp ...] [STREAM_SOURCES e.comp ...])
+#                     [TEXEL_SOURCES c.comp ...] [TEXEL1_SOURCES c.comp ...] [TEXEL4_SOURCES d.comp ...]
+#                     [STREAM_SOURCES e.comp ...])
 #
 # TEXEL_SOURCES are built three times: as <name>; with PTN_TEXEL_INPUTS defined, as
 # <name>_texel, whose read-only inputs are texel buffers; and with PTN_TEXEL_A4 too, as
 # <name>_texel4, whose GEMM operand A has 4 floats a texel (shaders/inputs.glsl).
-# TEXEL4_SOURCES are built as <name> and <name>_texel4 only, STREAM_SOURCES as <name> and,
+# TEXEL1_SOURCES are built as <name> and <name>_texel only, TEXEL4_SOURCES as <name> and
+# <name>_texel4 only, STREAM_SOURCES as <name> and,
 # with PTN_STREAM_CPU defined, <name>_cpu (shaders/stream.glsl).
 #
 # Each shader is compiled by glslangValidator (with a depfile, so editing an
@@ -40,15 +42,15 @@ function(ptn_compile_shader target src name defines)
 endfunction()
 
 function(ptn_embed_shaders target)
-  cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES;TEXEL_SOURCES;TEXEL4_SOURCES;STREAM_SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAMESPACE" "SOURCES;TEXEL_SOURCES;TEXEL1_SOURCES;TEXEL4_SOURCES;STREAM_SOURCES" ${ARGN})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spirv)
   set(decls "")
-  foreach(src IN LISTS ARG_SOURCES ARG_TEXEL_SOURCES ARG_TEXEL4_SOURCES ARG_STREAM_SOURCES)
+  foreach(src IN LISTS ARG_SOURCES ARG_TEXEL_SOURCES ARG_TEXEL1_SOURCES ARG_TEXEL4_SOURCES ARG_STREAM_SOURCES)
     get_filename_component(name ${src} NAME_WE)
     ptn_compile_shader(${target} ${src} ${name} "")
     string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name};\n")
   endforeach()
-  foreach(src IN LISTS ARG_TEXEL_SOURCES)
+  foreach(src IN LISTS ARG_TEXEL_SOURCES ARG_TEXEL1_SOURCES)
     get_filename_component(name ${src} NAME_WE)
     ptn_compile_shader(${target} ${src} ${name}_texel -DPTN_TEXEL_INPUTS)
     string(APPEND decls "extern const ::ptn::rt::ShaderCode ${name}_texel;\n")

@@ -182,7 +182,10 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::uint32_t per_piece = static_cast<std::uint32_t>(
       std::clamp<std::uint64_t>(ctx.limits().max_storage_buffer_range / object_bytes, 1, geo.batch));
   const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
-  const rt::Kernel& col2im = ctx.kernel(shaders::conv_col2im, elementwise_spec(ctx));
+  // Columns as texel buffers where they fit, on CPU devices (conv_col2im.comp).
+  const rt::Kernel& col2im = ctx.kernel(
+      v == GemmVariant::Lanes && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel : shaders::conv_col2im,
+      elementwise_spec(ctx));
   const bool has_bias = bias.buffer != nullptr;
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
     ConvGeometry piece = geo;
@@ -197,7 +200,11 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
-    g.dispatch(col2im, col2im.groups_for({elements, 1, 1}),
+    // Per row (b, lc, d, h) and residue of w modulo its stride, a multiple of 8 invocations.
+    const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
+    const std::uint64_t invocations = std::uint64_t{piece.batch} * geo.large_c * geo.large[0] * geo.large[1] *
+                                      geo.stride[2] * ((per_residue + 7) / 8 * 8);
+    g.dispatch(col2im, col2im.groups_for({invocations, 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");
   }

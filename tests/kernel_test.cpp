@@ -92,23 +92,25 @@ TEST_F(VkTest, KernelCacheReturnsOnePipelinePerSpecialization) {
   EXPECT_EQ(k3.groups_for({65, 1, 1})[0], 3u);
 }
 
+// conv_col2im: bindings readonly, readonly, read-write.
 TEST_F(VkTest, LaunchesAreCheckedAgainstTheShader) {
-  const rt::Kernel& k = ctx().kernel(shaders::axpy);
+  const rt::Kernel& k = ctx().kernel(shaders::conv_col2im);
   rt::Buffer x = ctx().buffer(256, rt::MemoryKind::Device, "x"), y = ctx().buffer(256, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx());
-  const shader::AxpyPush push{64, 1.0f};
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::out(x), rt::inout(y)}, push); })
-                .find("binding 0 (X): passed as out() but the shader declares it readonly"),
+  const shader::ConvPush push{};
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::out(x), rt::in(x), rt::inout(y)}, push); })
+                .find("binding 0 (Input0): passed as out() but the shader declares it readonly"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(y)}, push); }).find("read-write"),
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::in(y)}, push); }).find("read-write"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x)}, push); }).find("1 buffers given, the shader binds 2"),
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x)}, push); }).find("1 buffers given, the shader binds 3"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::inout(y)}, 1.0f); })
-                .find("push constants of 4 bytes given, the shader declares 8"),
+  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::inout(y)}, 1.0f); })
+                .find("push constants of 4 bytes given, the shader declares " +
+                      std::to_string(sizeof(shader::ConvPush))),
             std::string::npos);
   if (const auto align = ctx().limits().min_storage_buffer_offset_alignment; align >= 8) {
-    EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x.view(align / 2, 64)), rt::inout(y)}, push); })
+    EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x.view(align / 2, 64)), rt::in(x), rt::inout(y)}, push); })
                   .find("minStorageBufferOffsetAlignment"),
               std::string::npos);
   }

@@ -10,6 +10,7 @@
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
 #include "ptn_nn_shaders.h"
+#include "shaders/scale.h"
 #include "vk_test.h"
 
 namespace ptn::test {
@@ -85,10 +86,14 @@ TEST(Limits, ViewLargerThanStorageBufferRangeIsRejected) {
   rt::Context ctx(lowered("storage_buffer_range=4K"));
   rt::Buffer x = ctx.buffer(8192, rt::MemoryKind::Device, "x"), y = ctx.buffer(8192, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx);
-  const std::string msg = error_of([&] { nn::axpy(g, 1.0f, x, y, 2048); });
-  EXPECT_NE(msg.find("kernel 'axpy' binding 0 (X): a view of 8192 bytes exceeds"), std::string::npos) << msg;
+  const rt::Kernel& k = ctx.kernel(shaders::scale);
+  const std::string msg = error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::out(y)}, shader::ScalePush{2048, 1}); });
+  EXPECT_NE(msg.find("kernel 'scale' binding 0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a view of 8192 bytes exceeds"), std::string::npos) << msg;
   EXPECT_NE(msg.find("maxStorageBufferRange"), std::string::npos) << msg;
-  EXPECT_NO_THROW(nn::axpy(g, 1.0f, x.view(0, 4096), y.view(4096, 4096), 1024));
+  // The element-wise launchers split such views themselves (nn/stream.h).
+  EXPECT_NO_THROW(nn::axpy(g, 1.0f, x, y, 2048));
+  EXPECT_GE(g.node_count(), 2u);
 }
 
 TEST(Limits, WorkgroupLargerThanInvocationLimitIsRejected) {
