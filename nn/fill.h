@@ -1,4 +1,6 @@
-// fill: y[i] = value (fill.comp).
+// fill: y[i] = value, as a fill command of the graph (vkCmdFillBuffer with the float's
+// bits): the driver's own memset, at the memory's speed on every device, where a shader's
+// stores ran at 12 % of a copy's speed on lavapipe (docs/benchmarks.md, sixth round).
 #pragma once
 
 #include <cstdint>
@@ -8,7 +10,7 @@
 
 namespace ptn::nn {
 
-// Adds a launch setting the first `count` floats of y to `value`.
+// Adds a node setting the first `count` floats of y to `value`.
 void fill(rt::Graph& graph, rt::BufferView y, std::uint32_t count, float value);
 
 // CPU reference.

@@ -23,7 +23,7 @@ std::uint64_t chunk_floats(std::uint64_t bytes, std::uint64_t align) { return by
 }  // namespace
 
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
-                                          std::uint64_t count, bool allow_cpu) {
+                                          std::uint64_t count) {
   const rt::Limits& l = context.limits();
   for (const StreamArg& a : args)
     if (a.per_float && a.arg.view.size < count * sizeof(float))
@@ -32,7 +32,7 @@ std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std:
   // The CPU build where every per-float view starts aligned for it: its body ends on a
   // boundary aligned for the storage build too, which takes the rest.
   const std::uint64_t ca = cpu_alignment(l);
-  bool cpu = allow_cpu && context.info().type == "CPU" && context.info().shader_int64;
+  bool cpu = context.info().type == "CPU" && context.info().shader_int64;
   for (const StreamArg& a : args) cpu = cpu && (!a.per_float || a.arg.view.offset % ca == 0);
   std::uint64_t body = 0;
   std::vector<StreamLaunch> launches;
@@ -48,12 +48,6 @@ std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std:
   for (std::uint64_t first = body; first < count; first += most)
     launches.push_back({false, first, static_cast<std::uint32_t>(std::min(most, count - first))});
   return launches;
-}
-
-bool stream_uses_cpu_build(const rt::Context& context, const std::vector<StreamArg>& args, std::uint64_t count) {
-  for (const StreamLaunch& l : stream_launches(context, args, count))
-    if (l.cpu) return true;
-  return false;
 }
 
 }  // namespace ptn::nn

@@ -28,12 +28,9 @@ struct StreamLaunch {
   std::uint32_t count = 0;
 };
 
-// The launches covering `count` floats of `args`; the CPU build only where `allow_cpu`.
+// The launches covering `count` floats of `args`.
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
-                                          std::uint64_t count, bool allow_cpu = true);
-
-// Whether the CPU build would take any of the floats (for tests and benchmarks).
-bool stream_uses_cpu_build(const rt::Context& context, const std::vector<StreamArg>& args, std::uint64_t count);
+                                          std::uint64_t count);
 
 // Adds one dispatch per launch. `per_float` is the work of one float, for the profile.
 template <class Push>

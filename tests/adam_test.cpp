@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "nn/adam.h"
-#include "nn/stream.h"
 #include "vk_test.h"
 
 namespace ptn::test {
@@ -171,16 +170,6 @@ TEST_F(AdamTest, NonFiniteParametersSetTheFlag) {
     expect_clean(c);
   }
 }
-
-TEST_F(AdamTest, CpuBuildTakesTheBodyOnCpuDevices) {
-  nn::Tensor p(ctx(), {10007}, "p");
-  const bool cpu = ctx().info().type == "CPU" && ctx().info().shader_int64;
-  EXPECT_EQ(nn::stream_uses_cpu_build(ctx(), {{rt::in(p.buffer())}}, 10007), cpu);
-  rt::Context storage_only(lowered("texel_buffer_elements=1"));
-  nn::Tensor q(storage_only, {10007}, "q");
-  EXPECT_FALSE(nn::stream_uses_cpu_build(storage_only, {{rt::in(q.buffer())}}, 10007));
-}
-
 
 TEST_F(AdamTest, WrongArgumentsAreRejected) {
   nn::Tensor p(ctx(), {10}, "p"), g(ctx(), {10}, "g"), m(ctx(), {10}, "m"), v(ctx(), {2, 5}, "v");

@@ -37,10 +37,7 @@ TEST(Reflect, StreamCpuBuildBindsInputsAsTexelBuffers) {
   EXPECT_FALSE(i.bindings[2].readable);
 }
 
-TEST(Reflect, FillAndReduceSumInterfaces) {
-  const rt::ShaderInterface f = rt::reflect(shaders::fill.span(), "fill");
-  ASSERT_EQ(f.bindings.size(), 1u);
-  EXPECT_FALSE(f.bindings[0].readable);  // writeonly
+TEST(Reflect, ReduceSumInterface) {
   const rt::ShaderInterface r = rt::reflect(shaders::reduce_sum.span(), "reduce_sum");
   EXPECT_TRUE(r.uses_subgroup_arithmetic);
   EXPECT_EQ(r.spec_ids.count(3), 1u);

@@ -81,7 +81,12 @@ TEST_F(VkTest, StreamLaunchesSplitBodyAndTail) {
   const auto odd = nn::stream_launches(small, {{rt::in(x.buffer().view(16, 4000))}}, 1000);
   EXPECT_EQ(odd.size(), 1u);
   EXPECT_FALSE(odd.front().cpu);
+  // Under a texel-buffer limit of 1, the storage build takes everything.
+  rt::Context storage_only(lowered("texel_buffer_elements=1"));
+  nn::Tensor y(storage_only, {50001}, "y");
+  for (const nn::StreamLaunch& l : nn::stream_launches(storage_only, {{rt::in(y.buffer())}}, 50001)) EXPECT_FALSE(l.cpu);
   expect_clean(small);
+  expect_clean(storage_only);
 }
 
 }  // namespace
