@@ -23,7 +23,7 @@ std::uint64_t chunk_floats(std::uint64_t bytes, std::uint64_t align) { return by
 }  // namespace
 
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
-                                          std::uint64_t count) {
+                                          std::uint64_t count, std::uint32_t workgroup) {
   const rt::Limits& l = context.limits();
   for (const StreamArg& a : args)
     if (a.per_float && a.arg.view.size < count * sizeof(float))
@@ -32,19 +32,23 @@ std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std:
   // The CPU build where every per-float view starts aligned for it: its body ends on a
   // boundary aligned for the storage build too, which takes the rest.
   const std::uint64_t ca = cpu_alignment(l);
+  // Invocations one launch may have: 8 floats each in the CPU build, 4 in the storage build.
+  const std::uint64_t groups = std::uint64_t{l.max_workgroup_count[0]} * workgroup;
   bool cpu = context.info().type == "CPU" && context.info().shader_int64;
   for (const StreamArg& a : args) cpu = cpu && (!a.per_float || a.arg.view.offset % ca == 0);
   std::uint64_t body = 0;
   std::vector<StreamLaunch> launches;
   if (cpu) {
     body = chunk_floats(count * sizeof(float), ca);
-    const std::uint64_t most =
-        chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range, 16ull * l.max_texel_buffer_elements), ca);
+    const std::uint64_t most = chunk_floats(
+        std::min<std::uint64_t>({l.max_storage_buffer_range, std::uint64_t{16} * l.max_texel_buffer_elements, 32 * groups}), ca);
     if (most == 0) body = 0;
     for (std::uint64_t first = 0; first < body; first += most)
       launches.push_back({true, first, static_cast<std::uint32_t>(std::min(most, body - first))});
   }
-  const std::uint64_t most = chunk_floats(l.max_storage_buffer_range, storage_alignment(l));
+  const std::uint64_t most =
+      chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range, 16ull * groups), storage_alignment(l));
+  if (most == 0 && body < count) throw rt::Error("stream kernel: the device's workgroup count leaves no room for a launch");
   for (std::uint64_t first = body; first < count; first += most)
     launches.push_back({false, first, static_cast<std::uint32_t>(std::min(most, count - first))});
   return launches;

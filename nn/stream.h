@@ -28,9 +28,12 @@ struct StreamLaunch {
   std::uint32_t count = 0;
 };
 
-// The launches covering `count` floats of `args`.
+// The launches covering `count` floats of `args`, with workgroups of `workgroup`
+// invocations. Each launch fits maxComputeWorkGroupCount: the graph would record a larger
+// one as several dispatches without barriers between them, each binding the whole views,
+// which the synchronization validation rightly reports where a view is read and written.
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
-                                          std::uint64_t count);
+                                          std::uint64_t count, std::uint32_t workgroup);
 
 // Adds one dispatch per launch. `per_float` is the work of one float, for the profile.
 template <class Push>
@@ -38,7 +41,7 @@ void stream(rt::Graph& graph, const rt::ShaderCode& storage, const rt::ShaderCod
             std::uint64_t count, const std::vector<StreamArg>& args, Push push, rt::Work per_float,
             const std::string& name) {
   rt::Context& context = graph.context();
-  for (const StreamLaunch& l : stream_launches(context, args, count)) {
+  for (const StreamLaunch& l : stream_launches(context, args, count, spec.workgroup[0])) {
     const rt::Kernel& k = context.kernel(l.cpu ? cpu : storage, spec);
     std::vector<rt::Arg> bound;
     for (const StreamArg& a : args) {

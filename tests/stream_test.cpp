@@ -58,12 +58,23 @@ TEST_F(VkTest, StreamKernelsMatchTheirReferencesInBothBuilds) {
   expect_clean(storage_only);
 }
 
+// Under a workgroup count of 7 (the launches of 300001 floats then fit 7 workgroups each)
+// every kernel stays right and the validation layer silent: a launch the graph split into
+// several dispatches would bind the whole views in each, read and written without barriers.
+TEST_F(VkTest, StreamLaunchesFitTheWorkgroupCount) {
+  rt::Context few(lowered("workgroup_count=7"));
+  const auto got = run_all(few, 300001), want = reference(300001);
+  for (std::size_t k = 0; k < want.size(); ++k)
+    for (std::uint32_t i = 0; i < 300001; i += 997) ASSERT_NEAR(got[k][i], want[k][i], 4e-7f * (1 + std::abs(want[k][i]))) << k;
+  expect_clean(few);
+}
+
 // The CPU build takes the floats up to the last boundary aligned for both builds, in
 // launches within the texel-buffer and storage ranges; the storage build the rest.
 TEST_F(VkTest, StreamLaunchesSplitBodyAndTail) {
   rt::Context small(lowered("storage_buffer_range=64K"));
   nn::Tensor x(small, {50001}, "x");
-  const auto launches = nn::stream_launches(small, {{rt::in(x.buffer())}}, 50001);
+  const auto launches = nn::stream_launches(small, {{rt::in(x.buffer())}}, 50001, 64);
   const bool cpu = small.info().type == "CPU" && small.info().shader_int64;
   std::uint64_t next = 0;
   for (const nn::StreamLaunch& l : launches) {
@@ -78,13 +89,13 @@ TEST_F(VkTest, StreamLaunchesSplitBodyAndTail) {
   EXPECT_EQ(launches.back().cpu, false);
   EXPECT_EQ(launches.front().cpu, cpu);
   // A view at an offset the CPU build cannot take goes to the storage build whole.
-  const auto odd = nn::stream_launches(small, {{rt::in(x.buffer().view(16, 4000))}}, 1000);
+  const auto odd = nn::stream_launches(small, {{rt::in(x.buffer().view(16, 4000))}}, 1000, 64);
   EXPECT_EQ(odd.size(), 1u);
   EXPECT_FALSE(odd.front().cpu);
   // Under a texel-buffer limit of 1, the storage build takes everything.
   rt::Context storage_only(lowered("texel_buffer_elements=1"));
   nn::Tensor y(storage_only, {50001}, "y");
-  for (const nn::StreamLaunch& l : nn::stream_launches(storage_only, {{rt::in(y.buffer())}}, 50001)) EXPECT_FALSE(l.cpu);
+  for (const nn::StreamLaunch& l : nn::stream_launches(storage_only, {{rt::in(y.buffer())}}, 50001, 64)) EXPECT_FALSE(l.cpu);
   expect_clean(small);
   expect_clean(storage_only);
 }

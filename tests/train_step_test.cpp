@@ -1,7 +1,7 @@
 // The whole PTN training step on a tiny model: its gradient against the CPU reference
 // in double and that against central finite differences (every parameter tensor), whole
 // steps with Adam against the same steps on the CPU, a frozen encoder that stays put,
-// bit-identical results run after run, and the parameter sum that finds NaN and Inf.
+// bit-identical results run after run, and Adam's flag that finds NaN and Inf.
 #include <cmath>
 
 #include "nn/adam.h"
