@@ -1,28 +1,33 @@
 #!/usr/bin/env bash
 # The demo, from nothing: sets everything up, generates procedural chairs, trains
 # PTN-Proj (small configuration, silhouettes only) on the default Vulkan device for a
-# bounded time, evaluates on the test split next to the baselines, and renders a few
-# predictions. Everything lands in demo/ (PTN_DEMO_DIR); run it again to continue.
-# PTN_DEMO_MINUTES sets the training time (default 11, for about 15 minutes in all on
-# a 2-core CPU with lavapipe). Arguments go to ptn-train (for example --device 1).
+# number of steps, evaluates on the test split next to the baselines, and renders a few
+# predictions. Everything lands in demo/ (PTN_DEMO_DIR); run it again to train that many
+# steps more. PTN_DEMO_STEPS sets the steps (default 2000: the model, not the host, decides
+# what it learns; README.md gives the time on two CPUs), PTN_DEMO_MINUTES a time limit on
+# top (default none). Arguments go to ptn-train (for example --device 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 bin=build/trainer
 out=${PTN_DEMO_DIR:-demo}
-minutes=${PTN_DEMO_MINUTES:-11}
+steps=${PTN_DEMO_STEPS:-2000}
+limit=()
+[ -n "${PTN_DEMO_MINUTES:-}" ] && limit=(--minutes "$PTN_DEMO_MINUTES")
 
 echo "== 1. data: 400 procedural chairs, 24 views each (ptn-data synth)"
 if [ ! -e "$out/data/train.ptnd" ]; then
   "$bin/ptn-data" synth --categories chair --count 400 --val-share 0.1 --seed 1 --out "$out/data"
 fi
 
-echo "== 2. training PTN-Proj for $minutes minutes (ptn-train, log in $out/run)"
+echo "== 2. training PTN-Proj for $steps steps (ptn-train, log in $out/run)"
 if ls "$out/run"/step-*.safetensors >/dev/null 2>&1; then
-  "$bin/ptn-train" --resume "$out/run" --minutes "$minutes" "$@"
+  last=$(ls "$out/run"/step-*.safetensors | sort | tail -n 1)
+  done_steps=$((10#$(basename "$last" .safetensors | sed 's/^step-//')))
+  "$bin/ptn-train" --resume "$out/run" --steps $((done_steps + steps)) "${limit[@]}" "$@"
 else
-  "$bin/ptn-train" --data "$out/data" --config small --loss proj --steps 100000 \
-    --minutes "$minutes" --eval-every 100 --eval-objects 40 --out "$out/run" "$@"
+  "$bin/ptn-train" --data "$out/data" --config small --loss proj --steps "$steps" \
+    "${limit[@]}" --eval-every 100 --eval-objects 40 --out "$out/run" "$@"
 fi
 checkpoint=$(ls "$out/run"/step-*.safetensors | sort | tail -n 1)
 
