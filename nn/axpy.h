@@ -8,7 +8,7 @@
 
 namespace ptn::nn {
 
-// Adds a launch over the first `count` floats; x and y must not overlap.
+// Adds the launches over the first `count` floats; x and y are the same view or do not overlap.
 void axpy(rt::Graph& graph, float alpha, rt::BufferView x, rt::BufferView y, std::uint32_t count);
 
 // CPU reference.

@@ -21,15 +21,15 @@ if [ ! -e "$out/data/train.ptnd" ]; then
 fi
 
 echo "== 2. training PTN-Proj for $steps steps (ptn-train, log in $out/run)"
-if ls "$out/run"/step-*.safetensors >/dev/null 2>&1; then
-  last=$(ls "$out/run"/step-*.safetensors | sort | tail -n 1)
-  done_steps=$((10#$(basename "$last" .safetensors | sed 's/^step-//')))
+last_checkpoint() { ls "$out/run"/step-*.safetensors 2>/dev/null | sort | tail -n 1; }
+if [ -n "$(last_checkpoint)" ]; then
+  done_steps=$((10#$(basename "$(last_checkpoint)" .safetensors | sed 's/^step-//')))
   "$bin/ptn-train" --resume "$out/run" --steps $((done_steps + steps)) "${limit[@]}" "$@"
 else
   "$bin/ptn-train" --data "$out/data" --config small --loss proj --steps "$steps" \
     "${limit[@]}" --eval-every 100 --eval-objects 40 --out "$out/run" "$@"
 fi
-checkpoint=$(ls "$out/run"/step-*.safetensors | sort | tail -n 1)
+checkpoint=$(last_checkpoint)
 
 echo "== 3. test IoU against the baselines (ptn-eval, details in $out/eval)"
 "$bin/ptn-eval" --checkpoint "$checkpoint" --data "$out/data" --split test --out "$out/eval"
