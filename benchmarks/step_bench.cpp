@@ -40,18 +40,24 @@ void bench(rt::Context& ctx, const Options& o, bool train_encoder) {
   nn::TrainStep step(ctx, model, config);
   nn::Parameters& p = model.parameters();
   ctx.upload(p.all_values().view, p.initial_values(1));
-  ctx.upload(step.images().buffer(), uniform(step.images().numel(), 1, -1.0f, 1.0f));
+  const std::vector<float> images = uniform(step.images().numel(), 1, -1.0f, 1.0f);
   std::vector<float> masks = uniform(step.masks().numel(), 2, 0.0f, 1.0f);
   for (float& x : masks) x = x > 0.7f ? 1.0f : 0.0f;
-  ctx.upload(step.masks().buffer(), masks);
+  const std::vector<float> volumes(step.volumes().numel(), 0.0f);
+  const nn::StepBatch batch{images, masks, volumes};
 
-  step.run(1);  // records the graph, compiles pipelines, touches every page
-  std::vector<double> wall, device;
+  step.run(1, batch);  // records the graphs, compiles pipelines, touches every page
+  // Queued back to back as ptn-train runs them: each step is submitted before the previous
+  // one's losses are read. The wall time per step is the mean over the timed steps: where
+  // vkQueueSubmit returns after the commands ran, as on lavapipe, one step's time shows up
+  // in its neighbour's.
+  std::vector<double> device;
   std::map<std::string, double> per_kernel;
+  step.submit(2, batch);
+  const auto t0 = std::chrono::steady_clock::now();
   for (std::uint32_t s = 0; s < o.steps; ++s) {
-    const auto t0 = std::chrono::steady_clock::now();
-    step.run(s + 2);
-    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (s + 1 < o.steps) step.submit(s + 3, batch);
+    step.collect();  // step s + 2's losses; the graph's profile is that step's now
     double ms = 0;
     for (const rt::NodeProfile& n : step.graph().profile()) {
       ms += n.ms;
@@ -59,14 +65,12 @@ void bench(rt::Context& ctx, const Options& o, bool train_encoder) {
     }
     device.push_back(ms * 1e-3);
   }
-  std::sort(wall.begin(), wall.end());
+  const double mean = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / o.steps;
   std::sort(device.begin(), device.end());
-  const double median = wall[wall.size() / 2];
   const rt::MemoryUsage mem = ctx.memory_usage();
-  std::printf("f_dim %u, batch %u x %u views, %u depth samples, encoder %s: step %.3f s median (min %.3f, %u steps), "
-              "%.2f objects/s; device time %.3f s; device memory %.1f MiB in buffers, %.1f MiB reserved\n",
-              o.f_dim, o.batch, o.views, o.depth, train_encoder ? "trained" : "frozen", median, wall.front(), o.steps,
-              o.batch / median, device[device.size() / 2], mem.in_use / 1048576.0, mem.reserved / 1048576.0);
+  std::printf("f_dim %u, batch %u x %u views, %u depth samples, encoder %s: step %.3f s (mean of %u steps), "
+              "%.2f objects/s; device time %.3f s median; device memory %.1f MiB in buffers, %.1f MiB reserved\n",
+              o.f_dim, o.batch, o.views, o.depth, train_encoder ? "trained" : "frozen", mean, o.steps, o.batch / mean, device[device.size() / 2], mem.in_use / 1048576.0, mem.reserved / 1048576.0);
   std::vector<std::pair<double, std::string>> rows;
   for (const auto& [name, ms] : per_kernel) rows.emplace_back(ms, name);
   std::sort(rows.rbegin(), rows.rend());

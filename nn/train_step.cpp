@@ -46,6 +46,11 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
   losses_ = context.buffer(3 * kLossStride, rt::MemoryKind::Device, "losses");
   context.upload(losses_, std::vector<float>(3 * kLossStride / sizeof(float), 0.0f));
   hyper_ = context.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "adam hyperparameters");
+  if (config.project_masks) {
+    all_cameras_ = Tensor(context, {B, V, 4, 4}, "all cameras");
+    context.upload(all_cameras_.buffer(), projection_cameras(config.camera, config.stored_views, B));
+    truth_argmax_ = context.buffer(numel(masks_.shape()) * sizeof(std::uint32_t), rt::MemoryKind::Device, "target argmax");
+  }
   if (config.lambda_proj == 0 && config.lambda_vol == 0) throw rt::Error("both loss weights are zero");
 
   const rt::BufferView nonfinite = losses_.view(2 * kLossStride, sizeof(std::uint32_t));
@@ -79,14 +84,81 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
   }
 }
 
-StepLosses TrainStep::run(std::uint32_t step) {
-  if (config_.update) adam_write_step(context_, hyper_, config_.adam, step);
-  graph_.run();
-  const std::vector<float> l = context_.download<float>(losses_);
+TrainStep::Feed& TrainStep::feed(int i) {
+  if (feeds_[i]) return *feeds_[i];
+  auto f = std::make_unique<Feed>();
+  const std::string n = "feed " + std::to_string(i);
+  auto staging = [&](const Tensor& t, const char* what) {
+    return context_.buffer(t.buffer().size(), rt::MemoryKind::Upload, n + " " + what);
+  };
+  f->images = staging(images(), "images");
+  f->masks = staging(masks_, "masks");
+  f->volumes = staging(volumes_, "volumes");
+  f->hyper = context_.buffer(kAdamHyperBytes, rt::MemoryKind::Upload, n + " adam hyperparameters");
+  f->losses = context_.buffer(losses_.size(), rt::MemoryKind::Readback, n + " losses");
+  f->graph = std::make_unique<rt::Graph>(context_);
+  rt::Graph& g = *f->graph;
+  g.copy(losses_.view(), f->losses.view(), "losses out");
+  g.copy(f->images.view(), images().buffer(), "images in");
+  g.copy(f->volumes.view(), volumes_.buffer(), "volumes in");
+  if (config_.project_masks)
+    perspective_projection_forward(g, volumes_, all_cameras_,
+                                   sampling_grid(config_.camera, config_.depth_samples, config_.mask_size, config_.mask_size),
+                                   masks_, truth_argmax_);
+  else
+    g.copy(f->masks.view(), masks_.buffer(), "masks in");
+  g.copy(f->hyper.view(), hyper_.view(), "adam hyperparameters in");
+  feeds_[i] = std::move(f);
+  return *feeds_[i];
+}
+
+void TrainStep::submit(std::uint32_t step, const StepBatch& batch) {
+  auto check = [](const char* what, std::span<const float> data, const Tensor& t) {
+    if (data.size() != t.numel())
+      throw rt::Error(std::string("TrainStep::submit: ") + what + " hold " + std::to_string(data.size()) +
+                      " floats, " + std::to_string(t.numel()) + " expected");
+  };
+  check("images", batch.images, images());
+  check("masks", batch.masks, masks_);
+  check("volumes", batch.volumes, volumes_);
+  if (pending_.size() >= 2) throw rt::Error("TrainStep::submit: two steps are in flight; collect() one first");
+  const int i = pending_.empty() ? 0 : 1 - pending_.back().feed;
+  Feed& f = feed(i);
+  f.graph->wait();  // its last replay fed a step collected since: the staging is free
+  context_.upload(f.images.view(), batch.images.data());
+  context_.upload(f.masks.view(), batch.masks.data());
+  context_.upload(f.volumes.view(), batch.volumes.data());
+  adam_write_step(context_, f.hyper.view(), config_.adam, step);
+  f.graph->submit();
+  if (!pending_.empty()) pending_.back().losses_in = i;
+  graph_.submit();  // waits for the step in flight, if any
+  pending_.push_back({i, -1});
+}
+
+StepLosses TrainStep::read_losses(const std::vector<float>& l) {
   constexpr std::size_t stride = kLossStride / sizeof(float);
   std::uint32_t flag = 0;
   std::memcpy(&flag, &l[2 * stride], sizeof flag);
   return {l[0], l[stride], flag == 0};
+}
+
+StepLosses TrainStep::collect() {
+  if (pending_.empty()) throw rt::Error("TrainStep::collect: no step in flight");
+  const Pending p = pending_.front();
+  pending_.pop_front();
+  if (p.losses_in < 0) {
+    graph_.wait();
+    return read_losses(context_.download<float>(losses_));
+  }
+  Feed& f = *feeds_[p.losses_in];
+  f.graph->wait();
+  return read_losses(context_.download<float>(f.losses));
+}
+
+StepLosses TrainStep::run(std::uint32_t step, const StepBatch& batch) {
+  if (!pending_.empty()) throw rt::Error("TrainStep::run: steps are in flight; collect() them first");
+  submit(step, batch);
+  return collect();
 }
 
 }  // namespace ptn::nn

@@ -251,6 +251,15 @@ void Graph::record() {
   check(vkBeginCommandBuffer(cmd_, &begin), "vkBeginCommandBuffer");
   // Reset inside the command buffer, so every replay starts with fresh queries.
   if (queries_) vkCmdResetQueryPool(cmd_, queries_, 0, static_cast<std::uint32_t>(2 * nodes_.size()));
+  // Ordered after whatever was submitted to the queue before it: graphs may be queued back
+  // to back, without a host wait between them (nn::TrainStep's pipelined steps).
+  if (options_.barriers && !nodes_.empty()) {
+    const VkPipelineStageFlags any = stage_of(true) | stage_of(false);
+    VkMemoryBarrier mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    mb.srcAccessMask = write_access(any);
+    mb.dstAccessMask = read_access(all_stages) | write_access(all_stages);
+    vkCmdPipelineBarrier(cmd_, any, all_stages, 0, 1, &mb, 0, nullptr, 0, nullptr);
+  }
   HazardTracker tracker(all_stages);
   VkPipelineStageFlags host_visible_writes = 0;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {

@@ -81,7 +81,8 @@ class Graph {
 
   // Records the command buffer; the first submit() does it if not called before.
   void record();
-  // Submits one replay, after waiting for the previous one.
+  // Submits one replay, after waiting for the previous one. A replay starts after every
+  // command submitted to the queue before it, so graphs may be queued without host waits.
   void submit();
   // Waits for the replay in flight and reads its timestamps.
   void wait();

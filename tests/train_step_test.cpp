@@ -45,16 +45,16 @@ std::vector<float> spread_parameters(const Parameters& p, std::uint32_t seed) {
 
 class TrainStepTest : public VkTest {
  protected:
-  void fill_batch(nn::TrainStep& step, std::uint32_t seed) {
-    ctx().upload(step.images().buffer(), random_floats(step.images().numel(), seed, -1.0f, 1.0f));
+  nn::StepBatch fill_batch(nn::TrainStep& step, std::uint32_t seed) {
+    images_ = random_floats(step.images().numel(), seed, -1.0f, 1.0f);
     masks_ = random_floats(step.masks().numel(), seed + 1, 0.0f, 1.0f);
-    ctx().upload(step.masks().buffer(), masks_);
     volumes_ = random_floats(step.volumes().numel(), seed + 2, 0.0f, 1.0f);
     for (auto& x : volumes_) x = x > 0.7f ? 1.0f : 0.0f;
-    ctx().upload(step.volumes().buffer(), volumes_);
+    return batch();
   }
+  nn::StepBatch batch() const { return {images_, masks_, volumes_}; }
 
-  std::vector<float> masks_, volumes_;
+  std::vector<float> images_, masks_, volumes_;
 };
 
 // The step's loss and d loss / d volume on the CPU in double, from the references of
@@ -91,11 +91,11 @@ TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
   nn::PtnModel model(ctx(), tiny());
   const nn::TrainConfig config = comb(false);
   nn::TrainStep step(ctx(), model, config);
-  fill_batch(step, 11);
+  const nn::StepBatch batch = fill_batch(step, 11);
   const Parameters& p = model.parameters();
   const std::vector<float> theta = spread_parameters(p, 100);
   ctx().upload(p.all_values().view, theta);
-  const nn::StepLosses device_loss = step.run(1);
+  const nn::StepLosses device_loss = step.run(1, batch);
   const std::vector<float> device_grad = ctx().download<float>(p.all_grads().view);
 
   const auto input_f = ctx().download<float>(step.images().buffer());
@@ -149,8 +149,7 @@ TEST_F(TrainStepTest, StepsMatchTheCpuStep) {
   std::vector<double> values(theta.begin(), theta.end());
   std::vector<double> m(theta.size()), v(theta.size());
   for (std::uint32_t s = 1; s <= 2; ++s) {
-    fill_batch(step, 40 + s);
-    const nn::StepLosses device_loss = step.run(s);
+    const nn::StepLosses device_loss = step.run(s, fill_batch(step, 40 + s));
     const auto input_f = ctx().download<float>(step.images().buffer());
     const std::vector<double> input(input_f.begin(), input_f.end());
     const auto outs = model.forward_reference(values, input);
@@ -188,8 +187,7 @@ TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
     ctx().upload(p.all_values().view, spread_parameters(p, 7));
     std::vector<float> losses;
     for (std::uint32_t s = 1; s <= 3; ++s) {
-      fill_batch(step, 20 + s);
-      losses.push_back(step.run(s).total());
+      losses.push_back(step.run(s, fill_batch(step, 20 + s)).total());
     }
     return std::make_pair(ctx().download<float>(p.all_values().view), losses);
   };
@@ -207,6 +205,74 @@ TEST_F(TrainStepTest, FrozenEncoderStaysAndRunsAreBitIdentical) {
   EXPECT_FALSE(std::equal(start.begin(), start.begin() + d, a.begin())) << "the trained encoder did not change";
 }
 
+// Steps queued back to back (each submitted before the previous one's losses are read)
+// give the same losses and parameters, bit for bit, as steps run one at a time; the
+// batch is copied at submit(), so the host may reuse its memory at once.
+TEST_F(TrainStepTest, PipelinedStepsMatchStepsRunOneByOne) {
+  auto train = [&](bool pipelined) {
+    nn::PtnModel model(ctx(), tiny());
+    nn::TrainConfig c = comb(true);
+    c.adam.lr = 1e-2f;
+    nn::TrainStep step(ctx(), model, c);
+    ctx().upload(model.parameters().all_values().view, spread_parameters(model.parameters(), 9));
+    std::vector<float> losses;
+    for (std::uint32_t s = 1; s <= 5; ++s) {
+      if (!pipelined) {
+        losses.push_back(step.run(s, fill_batch(step, 70 + s)).total());
+        continue;
+      }
+      step.submit(s, fill_batch(step, 70 + s));
+      images_.assign(images_.size(), 5.0f);  // the staging holds its own copy
+      if (step.in_flight() == 2) losses.push_back(step.collect().total());
+    }
+    if (pipelined) {
+      EXPECT_EQ(step.in_flight(), 1u);
+      EXPECT_THROW(step.run(6, batch()), rt::Error);
+      losses.push_back(step.collect().total());
+      EXPECT_THROW(step.collect(), rt::Error);
+    }
+    return std::make_pair(ctx().download<float>(model.parameters().all_values().view), losses);
+  };
+  const auto [one, l1] = train(false);
+  const auto [piped, l2] = train(true);
+  EXPECT_EQ(l1, l2);
+  EXPECT_EQ(one, piped) << "pipelined steps changed the parameters";
+}
+
+TEST_F(TrainStepTest, SubmitChecksTheBatchAndTheStepsInFlight) {
+  nn::PtnModel model(ctx(), tiny());
+  nn::TrainStep step(ctx(), model, comb(true));
+  const nn::StepBatch good = fill_batch(step, 3);
+  EXPECT_THROW(step.submit(1, {good.images.first(1), good.masks, good.volumes}), rt::Error);
+  EXPECT_EQ(step.in_flight(), 0u);
+  step.submit(1, good);
+  step.submit(2, good);
+  EXPECT_THROW(step.submit(3, good), rt::Error);
+  step.collect();
+  step.collect();
+}
+
+// project_masks: the feed replaces the batch's masks with the target volumes seen through
+// the projector from every stored view, as the CPU reference projects them.
+TEST_F(TrainStepTest, ProjectedMasksAreTheVolumesProjections) {
+  nn::PtnModel model(ctx(), tiny());
+  nn::TrainConfig c = comb(false);
+  c.project_masks = true;
+  nn::TrainStep step(ctx(), model, c);
+  const nn::StepBatch batch = fill_batch(step, 5);
+  step.run(1, batch);
+  const std::vector<double> volume(volumes_.begin(), volumes_.end());
+  const auto cf = nn::projection_cameras(c.camera, c.stored_views, kBatch);
+  const auto V = static_cast<std::uint32_t>(c.stored_views.size());
+  const auto want = nn::perspective_projection_forward_reference(
+      volume, {kBatch, 1, nn::kVoxels, nn::kVoxels, nn::kVoxels}, std::vector<double>(cf.begin(), cf.end()), V,
+      nn::sampling_grid(c.camera, c.depth_samples, c.mask_size, c.mask_size));
+  const std::vector<float> got = ctx().download<float>(step.masks().buffer());
+  ASSERT_EQ(got.size(), want.silhouettes.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], want.silhouettes[i], 5e-5) << i;  // float sample positions (perspective_projection_test)
+  EXPECT_NE(std::vector<float>(got), masks_) << "the batch's masks were used";
+}
+
 // A weight turned NaN or Inf shows in the step's losses (Adam's flag), also where the
 // parameters exceed one descriptor's range and are updated in pieces (f_dim 16's 9.5 MB
 // of parameters under an 8 MiB range); a finite step clears the flag again.
@@ -218,20 +284,22 @@ TEST_F(TrainStepTest, NonFiniteParametersAreFound) {
     rt::Context context(options);
     nn::PtnModel model(context, {16, 1});
     nn::TrainStep step(context, model, comb(true));
+    const std::vector<float> images(step.images().numel()), masks(step.masks().numel()), volumes(step.volumes().numel());
+    const nn::StepBatch batch{images, masks, volumes};
     const Parameters& p = model.parameters();
     std::vector<float> theta = spread_parameters(p, 61);
     context.upload(p.all_values().view, theta);
-    EXPECT_TRUE(step.run(1).parameters_finite) << limits;
+    EXPECT_TRUE(step.run(1, batch).parameters_finite) << limits;
     for (const float bad : {NAN, INFINITY}) {
       theta[p.entry("decoder.deconv3.bias").offset] = bad;  // the last parameter: the last piece
       context.upload(p.all_values().view, theta);
-      EXPECT_FALSE(step.run(1).parameters_finite) << limits << " " << bad;
+      EXPECT_FALSE(step.run(1, batch).parameters_finite) << limits << " " << bad;
     }
     theta[p.entry("decoder.deconv3.bias").offset] = 0.0f;  // and Adam's state, NaN now
     context.upload(p.all_values().view, theta);
     context.upload(p.all_m().view, std::vector<float>(p.size(), 0.0f));
     context.upload(p.all_v().view, std::vector<float>(p.size(), 0.0f));
-    EXPECT_TRUE(step.run(1).parameters_finite) << limits;
+    EXPECT_TRUE(step.run(1, batch).parameters_finite) << limits;
     EXPECT_TRUE(context.instance().take_validation_messages().empty()) << limits;
   }
 }

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <future>
 #include <stdexcept>
 
 #include "nn/iou.h"
-#include "nn/perspective_projection.h"
 #include "nn/train_step.h"
 #include "trainer/checkpoint/file.h"
 #include "trainer/checkpoint/run_dir.h"
@@ -129,6 +129,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   tc.adam.lr = o.lr;
   tc.adam.weight_decay = o.weight_decay;
   tc.decay = o.decoupled_decay ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2;
+  tc.project_masks = o.silhouettes == "projected";  // the original's targets
   nn::TrainStep step(ctx, model, tc);
   if (resume) {
     try {
@@ -141,18 +142,6 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
                model.initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He,
                                     o.output_bias));
 
-  // The original's targets: the ground-truth volume projected by the same projector.
-  rt::Graph project_truth(ctx);
-  rt::Buffer truth_argmax;
-  nn::Tensor all_cameras;
-  if (o.silhouettes == "projected") {
-    all_cameras = nn::Tensor(ctx, {o.batch, info.view_count(), 4, 4}, "all cameras");
-    ctx.upload(all_cameras.buffer(), nn::projection_cameras(info.camera, info.views, o.batch));
-    truth_argmax = ctx.buffer(step.masks().numel() * 4, rt::MemoryKind::Device, "target argmax");
-    nn::perspective_projection_forward(project_truth, step.volumes(), all_cameras,
-                                       nn::sampling_grid(info.camera, o.depth_samples, tc.mask_size, tc.mask_size),
-                                       step.masks(), truth_argmax);
-  }
   rt::Graph forward(ctx);
   model.record_forward(forward);
 
@@ -185,24 +174,42 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
 
+  // Steps are pipelined: the next one is queued before the current one's losses are read,
+  // except where the current one ends in a checkpoint, an evaluation or the last step,
+  // which need the parameters as that step left them. Batches are drawn in step order.
+  struct InFlight {
+    std::uint64_t step;
+    std::uint64_t rng_after;  // the generator's state before the following step's batch was drawn
+  };
+  std::deque<InFlight> in_flight;
+  auto drains = [&](std::uint64_t t) {
+    return t % o.checkpoint_every == 0 || t >= o.steps || (val_set && o.eval_every && t % o.eval_every == 0);
+  };
   HostBatch next = draw_batch(rng, train_set, o.batch);
   fill_batch(train_set, next, step);
+  std::future<void> filling;
+  std::uint64_t submitted = start_step;
+  auto submit_next = [&] {
+    if (filling.valid()) filling.get();
+    const HostBatch current = std::move(next);
+    step.submit(static_cast<std::uint32_t>(++submitted), {current.images, current.masks, current.volumes});
+    in_flight.push_back({submitted, rng.state()});
+    if (submitted < o.steps) {  // drawn and filled while the device works
+      next = draw_batch(rng, train_set, o.batch);
+      filling = std::async(std::launch::async, [&] { fill_batch(train_set, next, step); });
+    }
+  };
   std::uint64_t s = start_step;
   double smoothed = NAN;
   int status = 0;
+  bool stopping = false;  // a signal or the time limit: finish what is in flight, then save
   while (s < o.steps) {
-    HostBatch current = std::move(next);
-    ctx.upload(step.images().buffer(), current.images);
-    ctx.upload(step.masks().buffer(), current.masks);
-    ctx.upload(step.volumes().buffer(), current.volumes);
-    if (o.silhouettes == "projected") project_truth.run();
-    // The next batch is drawn (in order, for resume) and filled while the device works.
-    rng_at_next = rng.state();
-    next = draw_batch(rng, train_set, o.batch);
-    auto filling = std::async(std::launch::async, [&] { fill_batch(train_set, next, step); });
-    const nn::StepLosses losses = step.run(static_cast<std::uint32_t>(s + 1));
-    filling.get();
-    ++s;
+    if (in_flight.empty()) submit_next();
+    if (in_flight.size() == 1 && !stopping && submitted < o.steps && !drains(submitted)) submit_next();
+    const nn::StepLosses losses = step.collect();
+    s = in_flight.front().step;
+    rng_at_next = in_flight.front().rng_after;
+    in_flight.pop_front();
     if (!std::isfinite(losses.total()) || !losses.parameters_finite) {
       const std::string what = !std::isfinite(losses.total()) ? "the loss is " + std::to_string(losses.total())
                                                                : std::string("the weights hold NaN or Inf");
@@ -210,6 +217,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
                                                         : "the last checkpoint, " + last_checkpoint.string() + ", is kept";
       std::fprintf(stderr, "error: %s at step %llu; stopping: %s\n", what.c_str(), static_cast<unsigned long long>(s),
                    kept.c_str());
+      if (filling.valid()) filling.get();
       return 1;
     }
     smoothed = std::isnan(smoothed) ? losses.total() : 0.95 * smoothed + 0.05 * losses.total();
@@ -225,19 +233,22 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
                   o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
     progress.update(s - start_step, extra);
     const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
-    if (s % o.checkpoint_every == 0 || s == o.steps || g_stop || out_of_time) save(s);
+    stopping = stopping || g_stop || out_of_time;
+    if (stopping && !in_flight.empty()) continue;  // the step in flight finishes first and is saved
+    if (s % o.checkpoint_every == 0 || s == o.steps || stopping) save(s);
     if (g_stop) {
       std::printf("\ninterrupted at step %llu; checkpoint written, continue with --resume %s\n",
                   static_cast<unsigned long long>(s), run_dir.string().c_str());
       status = 130;
       break;
     }
-    if (out_of_time) {
+    if (stopping) {
       std::printf("\ntime limit of %g minutes reached at step %llu; checkpoint written\n", o.minutes,
                   static_cast<unsigned long long>(s));
       break;
     }
   }
+  if (filling.valid()) filling.get();
   progress.finish("loss " + std::to_string(smoothed));
   std::printf("run %s: %llu steps, checkpoints and log.jsonl, loss curve loss.png\n", run_dir.string().c_str(),
               static_cast<unsigned long long>(s));
