@@ -6,6 +6,7 @@
 #include "nn/activation.h"
 #include "nn/adam.h"
 #include "nn/axpy.h"
+#include "nn/concat.h"
 #include "nn/conv2d.h"
 #include "nn/conv_transpose3d.h"
 #include "nn/iou.h"
@@ -13,6 +14,7 @@
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
 #include "nn/reduce_sum.h"
+#include "nn/upsample_nearest2x.h"
 
 namespace ptn::nn {
 namespace {
@@ -195,6 +197,34 @@ void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out
   out.push_back({"iou", "", relative_l2_error(ctx.download<float>(iou_out.buffer()), ious), 1e-6});
 }
 
+// The copies are exact; upsample's backward adds 4 floats. Widths of whole vec4s take the
+// vec4 path, others the float path.
+void check_upsample_and_concat(rt::Context& ctx, bool vec4, std::vector<KernelCheck>& out) {
+  const char* variant = vec4 ? "vec4" : "float";
+  const Shape xs = vec4 ? Shape{2, 3, 4, 8} : Shape{3, 5, 7, 9}, ys = upsample_nearest2x_shape(xs);
+  const std::uint32_t b = 3, a = vec4 ? 8 : 5, c = vec4 ? 4 : 7;
+  Input x(ctx, xs, 24), dy(ctx, ys, 25), x1(ctx, {b, a}, 26), x2(ctx, {b, c}, 27), dc(ctx, {b, a + c}, 28);
+  Tensor y(ctx, ys, "y"), dx(ctx, xs, "dx"), cat(ctx, {b, a + c}, "cat"), d1(ctx, {b, a}, "dx1"), d2(ctx, {b, c}, "dx2");
+  rt::Graph g(ctx);
+  upsample_nearest2x_forward(g, x.tensor, y);
+  upsample_nearest2x_backward(g, dy.tensor, dx);
+  concat_forward(g, x1.tensor, x2.tensor, cat);
+  concat_backward(g, dc.tensor, d1, d2);
+  g.run();
+  std::vector<double> wy(numel(ys)), wdx(numel(xs)), wcat(b * (a + c)), w1(b * a), w2(b * c);
+  upsample_nearest2x_forward_reference(wide(x.host), xs, wy);
+  upsample_nearest2x_backward_reference(wide(dy.host), xs, wdx);
+  concat_forward_reference(wide(x1.host), wide(x2.host), b, wcat);
+  concat_backward_reference(wide(dc.host), b, w1, w2);
+  std::vector<float> both = ctx.download<float>(d1.buffer()), second = ctx.download<float>(d2.buffer());
+  both.insert(both.end(), second.begin(), second.end());
+  w1.insert(w1.end(), w2.begin(), w2.end());
+  out.push_back({"upsample_nearest2x_forward", variant, relative_l2_error(ctx.download<float>(y.buffer()), wy), 0});
+  out.push_back({"upsample_nearest2x_backward", variant, relative_l2_error(ctx.download<float>(dx.buffer()), wdx), 1e-6});
+  out.push_back({"concat_forward", variant, relative_l2_error(ctx.download<float>(cat.buffer()), wcat), 0});
+  out.push_back({"concat_backward", variant, relative_l2_error(both, w1), 0});
+}
+
 }  // namespace
 
 std::vector<float> random_floats(std::size_t n, std::uint32_t seed, float lo, float hi) {
@@ -230,6 +260,7 @@ std::vector<KernelCheck> check_kernels(rt::Context& context) {
   check_projection(context, out);
   check_losses(context, out);
   check_optimizer_and_metrics(context, out);
+  for (bool vec4 : {false, true}) check_upsample_and_concat(context, vec4, out);
   return out;
 }
 

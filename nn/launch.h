@@ -7,6 +7,7 @@
 
 #include "runtime/context.h"
 #include "runtime/error.h"
+#include "nn/tensor.h"
 #include "runtime/graph.h"
 
 namespace ptn::nn {
@@ -25,6 +26,17 @@ inline bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& 
   return a.offset + bytes <= b.offset || b.offset + bytes <= a.offset;
 }
 
+// The tensor's bytes of its view, for binding exactly what a kernel touches.
+inline rt::BufferView exact_view(const TensorView& t) { return {t.view.buffer, t.view.offset, t.bytes()}; }
+
+// Throws unless a and b lie apart.
+inline void check_no_overlap(const char* op, const char* a_arg, const TensorView& a, const char* b_arg,
+                           const TensorView& b) {
+  if (a.view.buffer == b.view.buffer && a.view.offset < b.view.offset + b.bytes() &&
+      b.view.offset < a.view.offset + a.bytes())
+    throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
+}
+
 // Throws unless `trips` loop iterations per invocation stay within the device's limit.
 inline void check_loop(const char* op, const rt::Context& context, double trips) {
   if (trips > context.limits().max_loop_iterations)
@@ -38,6 +50,21 @@ inline rt::KernelSpec elementwise_spec(const rt::Context& context) {
   rt::KernelSpec spec;
   spec.workgroup = {std::min<std::uint32_t>(64, context.limits().max_workgroup_invocations), 1, 1};
   return spec;
+}
+
+// Workgroups for `units` invocations' work, at most maxComputeWorkGroupCount[0] of them (a
+// dispatch the graph splits into parts binds whole views without barriers between the
+// parts, which synchronization validation reports), each invocation looping over t,
+// t + stride, ... within the device's loop limit.
+struct StridedGroups {
+  std::uint32_t groups, stride;
+};
+inline StridedGroups strided_groups(const char* op, const rt::Context& context, const rt::KernelSpec& spec,
+                                    std::uint64_t units) {
+  const std::uint64_t wg = spec.workgroup[0];
+  const std::uint64_t groups = std::clamp<std::uint64_t>((units + wg - 1) / wg, 1, context.limits().max_workgroup_count[0]);
+  check_loop(op, context, double((units + groups * wg - 1) / (groups * wg)));
+  return {static_cast<std::uint32_t>(groups), static_cast<std::uint32_t>(groups * wg)};
 }
 
 // Invocations of a workgroup that is one subgroup (the lanes kernels for CPU devices), at

@@ -75,11 +75,11 @@ void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, cons
 }
 
 void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& w, const TensorView& dx,
-                          const LinearParams& p) {
+                          const LinearParams& p, bool accumulate) {
   const ConvGeometry geo = geometry("linear_backward_data", dx.shape, w.shape);
   check_shape("linear_backward_data", "dy", dy, {dx.shape[0], w.shape[0]});
   check_shape("linear_backward_data", "dx", dx, dx.shape);
-  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "linear_backward_data"));
+  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "linear_backward_data", accumulate));
 }
 
 void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,

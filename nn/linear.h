@@ -18,9 +18,10 @@ struct LinearParams {
 
 void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& weight, const TensorView& bias,
                     const TensorView& y, const LinearParams& p = {});
-// dx = dy W (dy already multiplied by the activation's derivative).
+// dx (+)= dy W (dy already multiplied by the activation's derivative); accumulate adds,
+// where an input feeds several layers.
 void linear_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& weight, const TensorView& dx,
-                          const LinearParams& p = {});
+                          const LinearParams& p = {}, bool accumulate = false);
 // dweight (+)= dy^T x; dbias (+)= sum of dy over the batch (if not empty).
 void linear_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dweight,
                             const TensorView& dbias, const LinearParams& p = {}, bool accumulate = false);

@@ -76,13 +76,27 @@ class LinearTest : public VkTest {
   }
   void check_accumulate_all(nn::GemmVariant v) {
     for (std::uint32_t batch : {6u, 13u, 20u}) check_accumulate(batch, v);  // rank update, in two parts, GEMM
+    // dx += dy W, where an input feeds two layers.
+    const nn::Shape xs{5, 36}, ws{20, 36}, ys{5, 20};
+    const auto w = random_floats(nn::numel(ws), 5), dy = random_floats(nn::numel(ys), 6);
+    const auto before = random_floats(nn::numel(xs), 7);
+    nn::Tensor tw(ctx(), ws, "w"), tdy(ctx(), ys, "dy"), tdx(ctx(), xs, "dx");
+    ctx().upload(tw.buffer(), w);
+    ctx().upload(tdy.buffer(), dy);
+    ctx().upload(tdx.buffer(), before);
+    rt::Graph g(ctx());
+    nn::linear_backward_data(g, tdy, tw, tdx, {nn::Activation::None, v}, true);
+    g.run();
+    auto want = nn::linear_backward_data_reference(to_double(dy), xs, to_double(w), ws);
+    for (std::size_t i = 0; i < want.size(); ++i) want[i] += before[i];
+    EXPECT_LT(rel_l2(ctx().download<float>(tdx.buffer()), want), 1e-5) << "backward data";
   }
 };
 
 TEST_F(LinearTest, MatchesReferenceWithLanes) { check_all(nn::GemmVariant::Lanes); }
 TEST_F(LinearTest, MatchesReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
-TEST_F(LinearTest, WeightGradientAccumulatesWithLanes) { check_accumulate_all(nn::GemmVariant::Lanes); }
-TEST_F(LinearTest, WeightGradientAccumulatesWithTiled) { check_accumulate_all(nn::GemmVariant::Tiled); }
+TEST_F(LinearTest, GradientsAccumulateWithLanes) { check_accumulate_all(nn::GemmVariant::Lanes); }
+TEST_F(LinearTest, GradientsAccumulateWithTiled) { check_accumulate_all(nn::GemmVariant::Tiled); }
 // The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
 TEST_F(LinearTest, MatchesReferenceWithLanesFromStorageBuffers) {
   lower_limits("texel_buffer_elements=1");

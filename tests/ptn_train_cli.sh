@@ -27,6 +27,18 @@ grep -q val_iou "$dir/a/log.jsonl" || { echo "no validation IoU in the log"; exi
 "$train" $tiny --steps 2 --loss comb --silhouettes projected --views narrow --freeze-encoder --out "$dir/c" \
   >/dev/null 2>&1 || { echo "comb / projected run failed"; exit 1; }
 grep -q '"vol":[1-9]' "$dir/c/log.jsonl" || { echo "comb run logged no volume loss"; exit 1; }
+# --encoder takes the encoder's tensors from a checkpoint (of ptn-train or ptn-pretrain),
+# naming them; another width or a file that is no checkpoint is a one-line error.
+"$train" $tiny --steps 2 --encoder "$dir/a/step-00000006.safetensors" --freeze-encoder --out "$dir/e" >"$dir/out" 2>&1 ||
+  { echo "--encoder run failed: $(cat "$dir/out")"; exit 1; }
+grep -q "encoder from .*step-00000006.safetensors: encoder.conv1.weight, .*, encoder.identity.bias$" "$dir/out" ||
+  { echo "--encoder did not name the tensors it took: $(cat "$dir/out")"; exit 1; }
+if "$train" --data "$dir/d" --f-dim 4 --batch 2 --steps 1 --encoder "$dir/a/step-00000006.safetensors" --out "$dir/e4" 2>"$dir/err"; then
+  echo "took an encoder of another width"; exit 1; fi
+grep -q "error: .*step-00000006.safetensors: an encoder of f_dim 2, this model's is 4" "$dir/err" ||
+  { echo "unexpected error for an encoder of another width: $(cat "$dir/err")"; exit 1; }
+if "$train" $tiny --steps 1 --encoder "$dir/a/log.jsonl" --out "$dir/e5" 2>"$dir/err"; then echo "took an encoder from a log"; exit 1; fi
+grep -q "error: not a checkpoint" "$dir/err" || { echo "unexpected error for an encoder from a log: $(cat "$dir/err")"; exit 1; }
 # A config file sets options, and the command line overrides it.
 printf 'steps = 2\nf-dim = 2\nbatch = 2\nlog-every = 1\n' >"$dir/run.toml"
 "$train" --data "$dir/d" --config-file "$dir/run.toml" --batch 3 --out "$dir/f" >"$dir/out" 2>&1 || { echo "config file run failed"; exit 1; }

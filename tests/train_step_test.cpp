@@ -30,19 +30,6 @@ nn::TrainConfig comb(bool update) {
   return c;
 }
 
-// Parameters of magnitude 1/sqrt(fan-in) (the default 0.02 leaves this tiny net's
-// volume at sigmoid(0) = 0.5 everywhere: all ties for the projection's argmax).
-std::vector<float> spread_parameters(const Parameters& p, std::uint32_t seed) {
-  std::vector<float> v(p.size(), 0.0f);
-  for (const auto& e : p.entries()) {
-    const double fan_in = double(nn::numel(e.shape)) / e.shape[0];
-    const auto r = random_floats(nn::numel(e.shape), seed++, -1.0f, 1.0f);
-    for (std::size_t i = 0; i < r.size(); ++i)
-      v[e.offset + i] = static_cast<float>(r[i] * (e.fan_in ? 1.7 / std::sqrt(fan_in) : 0.1));
-  }
-  return v;
-}
-
 class TrainStepTest : public VkTest {
  protected:
   nn::StepBatch fill_batch(nn::TrainStep& step, std::uint32_t seed) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "nn/kernel_check.h"
+#include "nn/parameters.h"
 #include "nn/reduce_sum.h"
 #include "nn/tensor.h"
 #include "runtime/context.h"
@@ -64,6 +65,20 @@ class VkTest : public ::testing::Test {
 };
 
 using nn::random_floats;
+
+// Parameters of magnitude 1/sqrt(fan-in), for gradient checks of whole models: the
+// default 0.02 leaves a tiny net's outputs flat (PTN's volume at sigmoid(0) = 0.5
+// everywhere: all ties for the projection's argmax).
+inline std::vector<float> spread_parameters(const nn::Parameters& p, std::uint32_t seed) {
+  std::vector<float> v(p.size(), 0.0f);
+  for (const auto& e : p.entries()) {
+    const double fan_in = double(nn::numel(e.shape)) / e.shape[0];
+    const auto r = random_floats(nn::numel(e.shape), seed++, -1.0f, 1.0f);
+    for (std::size_t i = 0; i < r.size(); ++i)
+      v[e.offset + i] = static_cast<float>(r[i] * (e.fan_in ? 1.7 / std::sqrt(fan_in) : 0.1));
+  }
+  return v;
+}
 
 // Relative L2 error of a device result against a double-precision reference.
 inline double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {

@@ -1,27 +1,17 @@
 #include "trainer/infer/predictor.h"
 
-#include <system_error>
 
-#include "trainer/checkpoint/error.h"
-#include "trainer/checkpoint/file.h"
 #include "trainer/infer/error.h"
 #include "trainer/run/model_io.h"
 
 namespace ptn::infer {
 
 ckpt::Checkpoint read_model_checkpoint(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InferError(path.string() + ": no such checkpoint");
-  if (std::filesystem::is_directory(path, ec))
-    throw InferError(path.string() + ": is a directory, not a checkpoint file");
-  ckpt::Checkpoint c;
   try {
-    c = ckpt::read_checkpoint(path);
-  } catch (const ckpt::CheckpointError& e) {
-    throw InferError(std::string("not a checkpoint: ") + e.what());
+    return run::read_model_checkpoint(path);
+  } catch (const std::exception& e) {
+    throw InferError(e.what());
   }
-  run::checkpoint_f_dim(c, path.string());  // throws for a file without a PTN model
-  return c;
 }
 
 Predictor::Predictor(rt::Context& context, const ckpt::Checkpoint& checkpoint, const std::string& name,

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "runtime/error.h"
+#include "trainer/checkpoint/error.h"
+#include "trainer/checkpoint/file.h"
 
 namespace ptn::run {
 namespace {
@@ -20,9 +22,11 @@ void add_tensors(ckpt::Checkpoint& c, const std::string& prefix, const nn::Param
   }
 }
 
+// Reads the tensors of `p` whose names start with `only` (all with "").
 void read_tensors(const ckpt::Checkpoint& c, const std::string& prefix, const nn::Parameters& p,
-                  std::vector<float>& flat) {
+                  std::vector<float>& flat, const std::string& only = "") {
   for (const auto& e : p.entries()) {
+    if (!e.name.starts_with(only)) continue;
     const std::vector<float> v = c.f32(prefix + e.name, shape64(e.shape));
     // A NaN weight need not show in the loss (ReLU can swallow it), so it is caught here.
     const auto bad = std::find_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); });
@@ -45,6 +49,21 @@ ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, boo
   }
   c.metadata[kFormatKey] = "ptn-checkpoint 1";
   c.metadata[kFDimKey] = std::to_string(model.config().f_dim);
+  return c;
+}
+
+ckpt::Checkpoint read_model_checkpoint(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw rt::Error(path.string() + ": no such checkpoint");
+  if (std::filesystem::is_directory(path, ec))
+    throw rt::Error(path.string() + ": is a directory, not a checkpoint file");
+  ckpt::Checkpoint c;
+  try {
+    c = ckpt::read_checkpoint(path);
+  } catch (const ckpt::CheckpointError& e) {
+    throw rt::Error(std::string("not a checkpoint: ") + e.what());
+  }
+  checkpoint_f_dim(c, path.string());  // throws for a file without a PTN model
   return c;
 }
 
@@ -71,6 +90,26 @@ void load_model(rt::Context& context, nn::PtnModel& model, const ckpt::Checkpoin
   context.upload(p.all_m().view, flat);
   read_tensors(c, "adam.v.", p, flat);
   context.upload(p.all_v().view, flat);
+}
+
+std::vector<std::string> load_encoder(rt::Context& context, nn::PtnModel& model, const ckpt::Checkpoint& c,
+                                      const std::string& name) {
+  const std::uint32_t f = checkpoint_f_dim(c, name);
+  if (f != model.config().f_dim)
+    throw rt::Error(name + ": an encoder of f_dim " + std::to_string(f) + ", this model's is " +
+                    std::to_string(model.config().f_dim));
+  const nn::Parameters& p = model.parameters();
+  std::vector<float> flat = context.download<float>(p.all_values().view);
+  try {
+    read_tensors(c, "", p, flat, "encoder.");
+  } catch (const std::exception& e) {
+    throw rt::Error(name + ": " + e.what());
+  }
+  context.upload(p.all_values().view, flat);
+  std::vector<std::string> names;
+  for (const auto& e : p.entries())
+    if (e.name.starts_with("encoder.")) names.push_back(e.name);
+  return names;
 }
 
 }  // namespace ptn::run

@@ -99,7 +99,7 @@ void TrainOptions::validate() const {
 nlohmann::json TrainOptions::to_json() const {
   return {{"data", data.string()}, {"f_dim", f_dim}, {"batch", batch}, {"loss", loss},
           {"lambda_proj", lambda_proj}, {"lambda_vol", lambda_vol}, {"silhouettes", silhouettes},
-          {"views", views}, {"train_encoder", train_encoder}, {"init", init}, {"output_bias", output_bias}, {"lr", lr}, {"weight_decay", weight_decay},
+          {"views", views}, {"train_encoder", train_encoder}, {"encoder", encoder.string()}, {"init", init}, {"output_bias", output_bias}, {"lr", lr}, {"weight_decay", weight_decay},
           {"decoupled_decay", decoupled_decay}, {"depth_samples", depth_samples}, {"steps", steps},
           {"seed", seed}, {"minutes", minutes}, {"eval_every", eval_every},
           {"checkpoint_every", checkpoint_every}, {"log_every", log_every}, {"eval_objects", eval_objects}};
@@ -117,6 +117,7 @@ TrainOptions TrainOptions::from_json(const nlohmann::json& j) {
   j.at("views").get_to(o.views);
   j.at("train_encoder").get_to(o.train_encoder);
   j.at("init").get_to(o.init);
+  if (j.contains("encoder")) o.encoder = j.at("encoder").get<std::string>();  // absent before it existed
   // Absent in checkpoints of runs before it existed.
   if (j.contains("output_bias")) get_real(j, "output_bias", o.output_bias);
   get_real(j, "lr", o.lr);

@@ -20,6 +20,7 @@ struct TrainOptions {
   std::string silhouettes = "rendered";    // rendered masks, or "projected" ground truth
   std::string views = "all";               // all, narrow (0..105 degrees), sparse (every 45), or "0,3,6"
   bool train_encoder = true;
+  std::filesystem::path encoder;           // a checkpoint to take the encoder from; empty: initialised
   std::string init = "tf";                 // tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))
   float output_bias = 0;                   // initial logit of every voxel (decoder.deconv3.bias)
   float lr = 1e-4f, weight_decay = 1e-3f;

@@ -17,6 +17,7 @@ void add_train_options(CLI::App& app, TrainCommandLine& cl) {
   app.add_option("--views", o.views, "supervising views: all, narrow, sparse or a list such as 0,3,6")->capture_default_str();
   app.add_option("--init", o.init, "weight initialisation: tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))")->capture_default_str();
   app.add_option("--output-bias", o.output_bias, "initial logit of every voxel (the last layer's bias)")->capture_default_str();
+  app.add_option("--encoder", o.encoder, "take the encoder (identity path) from this training or pre-training checkpoint");
   app.add_flag("--freeze-encoder", cl.freeze, "train the decoder only (the encoder as initialised or loaded)");
   app.add_option("--f-dim", o.f_dim, "model width")->capture_default_str();
   app.add_option("--batch", o.batch, "objects per step")->capture_default_str();

@@ -137,10 +137,17 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     } catch (const std::exception& e) {
       throw std::runtime_error(resumed_from.string() + ": " + e.what());
     }
-  } else
+  } else {
     ctx.upload(model.parameters().all_values().view,
                model.initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He,
                                     o.output_bias));
+    if (!o.encoder.empty()) {  // a resumed run has it in its checkpoint already
+      const std::vector<std::string> took = load_encoder(ctx, model, read_model_checkpoint(o.encoder), o.encoder.string());
+      std::string names;
+      for (const std::string& n : took) names += (names.empty() ? "" : ", ") + n;
+      std::printf("encoder from %s: %s\n", o.encoder.string().c_str(), names.c_str());
+    }
+  }
 
   rt::Graph forward(ctx);
   model.record_forward(forward);
