@@ -6,6 +6,7 @@
 #include "nn/activation.h"
 #include "nn/adam.h"
 #include "nn/axpy.h"
+#include "nn/bilinear.h"
 #include "nn/concat.h"
 #include "nn/conv2d.h"
 #include "nn/conv_transpose3d.h"
@@ -99,6 +100,27 @@ void check_linear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
                  relative_l2_error(ctx.download<float>(dx.buffer()), linear_backward_data_reference(wide(dy.host), xs, wide(w.host), ws)), kTolerance});
   out.push_back({"linear_backward_weight", variant_name(v),
                  relative_l2_error(ctx.download<float>(dw.buffer()), linear_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws)), kTolerance});
+}
+
+// bilinear (outer_product, then linear's GEMM) with relu, all four gradients.
+void check_bilinear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
+  const Shape x1s{3, 5}, x2s{3, 3}, ws{7, 5, 3}, ys{3, 7};
+  const BilinearParams p{Activation::Relu, v};
+  Input x1(ctx, x1s, 29), x2(ctx, x2s, 30), w(ctx, ws, 31), b(ctx, {7}, 32), dy(ctx, ys, 33);
+  Tensor y(ctx, ys, "y"), dx1(ctx, x1s, "dx1"), dx2(ctx, x2s, "dx2"), dw(ctx, ws, "dw"), db(ctx, {7}, "db");
+  rt::Graph g(ctx);
+  bilinear_forward(g, x1.tensor, x2.tensor, w.tensor, b.tensor, y, p);
+  bilinear_backward(g, x1.tensor, x2.tensor, w.tensor, dy.tensor, {dx1, dx2, dw, db}, p);
+  g.run();
+  const auto want = bilinear_backward_reference(wide(x1.host), wide(x2.host), wide(w.host), ws, wide(dy.host));
+  const auto got = [&](const Tensor& t) { return ctx.download<float>(t.buffer()); };
+  const std::vector<double> y_want =
+      bilinear_forward_reference(wide(x1.host), wide(x2.host), wide(w.host), ws, wide(b.host), p.activation);
+  out.push_back({"bilinear_forward", variant_name(v), relative_l2_error(got(y), y_want), kTolerance});
+  out.push_back({"bilinear_backward dx1", variant_name(v), relative_l2_error(got(dx1), want.dx1), kTolerance});
+  out.push_back({"bilinear_backward dx2", variant_name(v), relative_l2_error(got(dx2), want.dx2), kTolerance});
+  out.push_back({"bilinear_backward dweight", variant_name(v), relative_l2_error(got(dw), want.dweight), kTolerance});
+  out.push_back({"bilinear_backward dbias", variant_name(v), relative_l2_error(got(db), want.dbias), kTolerance});
 }
 
 void check_elementwise(rt::Context& ctx, std::vector<KernelCheck>& out) {
@@ -255,6 +277,7 @@ std::vector<KernelCheck> check_kernels(rt::Context& context) {
     check_conv2d(context, v, out);
     check_conv_transpose3d(context, v, out);
     check_linear(context, v, out);
+    check_bilinear(context, v, out);
   }
   check_elementwise(context, out);
   check_projection(context, out);
