@@ -15,7 +15,7 @@ endfunction()
 # Every tests/*_test.cpp joins the one test binary.
 file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
-target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data ptn_run GTest::gtest ptn_warnings)
+target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data ptn_run ptn_pretrain GTest::gtest ptn_warnings)
 ptn_test_binary(ptn_tests vk_test.h)
 gtest_discover_tests(ptn_tests
   DISCOVERY_MODE PRE_TEST
@@ -84,6 +84,9 @@ add_subdirectory(infer)
 # ptn-train end to end: interrupted and resumed runs agree bit for bit; one-line errors.
 # COST: seconds each took on the 2-vCPU VM. A clean build has no timings of earlier runs,
 # and ctest would start these long tests last, in file order, and wait for them at the end.
+add_test(NAME ptn_pretrain_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_pretrain_cli.sh $<TARGET_FILE:ptn-data>
+  $<TARGET_FILE:ptn-pretrain> $<TARGET_FILE:ptn-train>)
+set_tests_properties(ptn_pretrain_cli PROPERTIES TIMEOUT 600 COST 20)
 add_test(NAME ptn_train_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_cli.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)
 set_tests_properties(ptn_train_resume PROPERTIES TIMEOUT 600 COST 26)
 add_test(NAME ptn_train_learns COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ptn_train_learns.sh $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train>)

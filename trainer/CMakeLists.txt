@@ -23,6 +23,11 @@ add_subdirectory(run)
 add_executable(ptn-train ptn_train.cpp)
 target_link_libraries(ptn-train PRIVATE ptn_run CLI11::CLI11 ptn_warnings)
 
+# ptn-pretrain: encoder pre-training (trainer/pretrain).
+add_subdirectory(pretrain)
+add_executable(ptn-pretrain ptn_pretrain.cpp)
+target_link_libraries(ptn-pretrain PRIVATE ptn_pretrain CLI11::CLI11 ptn_warnings)
+
 # Using a trained model: prediction and evaluation (trainer/infer).
 add_subdirectory(infer)
 
@@ -34,4 +39,4 @@ target_link_libraries(ptn-eval PRIVATE ptn_infer ptn_app CLI11::CLI11 ptn_warnin
 add_executable(ptn-predict ptn_predict.cpp)
 target_link_libraries(ptn-predict PRIVATE ptn_infer ptn_app CLI11::CLI11 ptn_warnings)
 
-ptn_unoptimised_when_sanitized(ptn-selfcheck ptn-data ptn-train ptn-eval ptn-predict)
+ptn_unoptimised_when_sanitized(ptn-selfcheck ptn-data ptn-train ptn-pretrain ptn-eval ptn-predict)

@@ -40,7 +40,10 @@ void read_tensors(const ckpt::Checkpoint& c, const std::string& prefix, const nn
 }  // namespace
 
 ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, bool with_adam) {
-  const nn::Parameters& p = model.parameters();
+  return save_parameters(context, model.parameters(), with_adam, model.config().f_dim);
+}
+
+ckpt::Checkpoint save_parameters(rt::Context& context, const nn::Parameters& p, bool with_adam, std::uint32_t f_dim) {
   ckpt::Checkpoint c;
   add_tensors(c, "", p, context.download<float>(p.all_values().view));
   if (with_adam) {
@@ -48,7 +51,7 @@ ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, boo
     add_tensors(c, "adam.v.", p, context.download<float>(p.all_v().view));
   }
   c.metadata[kFormatKey] = "ptn-checkpoint 1";
-  c.metadata[kFDimKey] = std::to_string(model.config().f_dim);
+  c.metadata[kFDimKey] = std::to_string(f_dim);
   return c;
 }
 
@@ -81,7 +84,10 @@ std::uint32_t checkpoint_f_dim(const ckpt::Checkpoint& c, const std::string& nam
 }
 
 void load_model(rt::Context& context, nn::PtnModel& model, const ckpt::Checkpoint& c, bool with_adam) {
-  const nn::Parameters& p = model.parameters();
+  load_parameters(context, model.parameters(), c, with_adam);
+}
+
+void load_parameters(rt::Context& context, const nn::Parameters& p, const ckpt::Checkpoint& c, bool with_adam) {
   std::vector<float> flat(p.size(), 0.0f);
   read_tensors(c, "", p, flat);
   context.upload(p.all_values().view, flat);

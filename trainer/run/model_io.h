@@ -24,6 +24,10 @@ ckpt::Checkpoint save_model(rt::Context& context, const nn::PtnModel& model, boo
 // file or holds no PTN model.
 ckpt::Checkpoint read_model_checkpoint(const std::filesystem::path& path);
 
+// The same for any model's parameters (nn::RotatorModel's), of width f_dim.
+ckpt::Checkpoint save_parameters(rt::Context& context, const nn::Parameters& p, bool with_adam, std::uint32_t f_dim);
+void load_parameters(rt::Context& context, const nn::Parameters& p, const ckpt::Checkpoint& c, bool with_adam);
+
 // The width a checkpoint's model was saved with; throws for a file that holds no PTN model.
 std::uint32_t checkpoint_f_dim(const ckpt::Checkpoint& c, const std::string& name);
 
