@@ -10,13 +10,13 @@
 namespace ptn::nn {
 namespace {
 
-struct Dims {
+struct BilinearDims {
   std::uint32_t batch, in1, in2, out;  // B, I, J, O
   Shape z() const { return {batch, in1 * in2}; }
   Shape flat_weight() const { return {out, in1 * in2}; }
 };
 
-Dims dims(const char* op, const TensorView& x1, const TensorView& x2, const TensorView& w) {
+BilinearDims dims(const char* op, const TensorView& x1, const TensorView& x2, const TensorView& w) {
   const Shape &a = x1.shape, &b = x2.shape, &ws = w.shape;
   if (ws.size() != 3) throw rt::Error(std::string(op) + ": weight has shape " + to_string(ws) + ", expected [O, I, J]");
   if (a.size() != 2 || a[1] != ws[1])
@@ -31,14 +31,14 @@ Dims dims(const char* op, const TensorView& x1, const TensorView& x2, const Tens
   return {a[0], a[1], b[1], ws[0]};
 }
 
-TensorView flat(const TensorView& w, const Dims& d) { return {w.view, d.flat_weight()}; }
+TensorView flat(const TensorView& w, const BilinearDims& d) { return {w.view, d.flat_weight()}; }
 
 }  // namespace
 
 void bilinear_forward(rt::Graph& g, const TensorView& x1, const TensorView& x2, const TensorView& w,
                       const TensorView& bias, const TensorView& y, const BilinearParams& p) {
   const char* op = "bilinear_forward";
-  const Dims d = dims(op, x1, x2, w);
+  const BilinearDims d = dims(op, x1, x2, w);
   check_shape(op, "y", y, {d.batch, d.out});
   if (bias.view.buffer) check_shape(op, "bias", bias, {d.out});
   const TensorView z{g.scratch(numel(d.z()) * sizeof(float), "bilinear z"), d.z()};
@@ -49,7 +49,7 @@ void bilinear_forward(rt::Graph& g, const TensorView& x1, const TensorView& x2, 
 void bilinear_backward(rt::Graph& g, const TensorView& x1, const TensorView& x2, const TensorView& w,
                        const TensorView& dy, const BilinearGrads& grads, const BilinearParams& p) {
   const char* op = "bilinear_backward";
-  const Dims d = dims(op, x1, x2, w);
+  const BilinearDims d = dims(op, x1, x2, w);
   check_shape(op, "dy", dy, {d.batch, d.out});
   const bool want_dx = grads.dx1.view.buffer || grads.dx2.view.buffer;
   if (grads.dx1.view.buffer) check_shape(op, "dx1", grads.dx1, x1.shape);

@@ -5,13 +5,6 @@
 #include "runtime/error.h"
 
 namespace ptn::nn {
-namespace {
-
-std::vector<double> slice(std::span<const double> flat, const Parameters::Entry& e) {
-  return {flat.begin() + e.offset, flat.begin() + e.offset + numel(e.shape)};
-}
-
-}  // namespace
 
 void LayerChain::add(Parameters& params, ChainLayer l) {
   if (!layers_.empty() && numel(l.in_shape) != numel(layers_.back().out_shape))
@@ -113,7 +106,7 @@ std::vector<std::vector<double>> LayerChain::forward_reference(const Parameters&
       continue;
     }
     const Parameters::Entry &we = p.entry(l.name + ".weight"), &be = p.entry(l.name + ".bias");
-    const std::vector<double> w = slice(values, we), bias = slice(values, be);
+    const std::vector<double> w = entry_slice(values, we), bias = entry_slice(values, be);
     out.push_back(l.kind == ChainLayer::Conv2d ? conv2d_forward_reference(in, l.in_shape, w, we.shape, bias, l.conv)
                                                : linear_forward_reference(in, l.in_shape, w, we.shape, bias, l.activation));
   }
@@ -134,7 +127,7 @@ std::vector<double> LayerChain::backward_reference(const Parameters& p, std::spa
       upsample_nearest2x_backward_reference(dy, l.in_shape, dx);
     } else {
       const Parameters::Entry &we = p.entry(l.name + ".weight"), &be = p.entry(l.name + ".bias");
-      const std::vector<double> w = slice(values, we);
+      const std::vector<double> w = entry_slice(values, we);
       const bool conv = l.kind == ChainLayer::Conv2d;
       const std::vector<double> dw = conv ? conv2d_backward_weight_reference(in, l.in_shape, dy, we.shape, l.conv)
                                           : linear_backward_weight_reference(in, l.in_shape, dy, we.shape);

@@ -10,11 +10,11 @@
 namespace ptn::nn {
 namespace {
 
-struct Dims {
+struct OuterDims {
   std::uint32_t batch, rows, cols;  // B, I, J
 };
 
-Dims dims(const char* op, const TensorView& x1, const TensorView& x2) {
+OuterDims dims(const char* op, const TensorView& x1, const TensorView& x2) {
   const Shape &a = x1.shape, &b = x2.shape;
   if (a.size() != 2 || b.size() != 2 || a[0] != b[0] || a[0] == 0 || a[1] == 0 || b[1] == 0)
     throw rt::Error(std::string(op) + ": x1 and x2 must be [B, I] and [B, J] with B, I, J > 0, got " + to_string(a) +
@@ -67,7 +67,7 @@ void backward_pass(rt::Graph& graph, const char* name, const TensorView& dz, con
 
 void outer_product_forward(rt::Graph& graph, const TensorView& x1, const TensorView& x2, const TensorView& z) {
   const char* op = "outer_product_forward";
-  const Dims d = dims(op, x1, x2);
+  const OuterDims d = dims(op, x1, x2);
   check_shape(op, "z", z, {d.batch, d.rows * d.cols});
   check_no_overlap(op, "z", z, "x1", x1);
   check_no_overlap(op, "z", z, "x2", x2);
@@ -83,7 +83,7 @@ void outer_product_forward(rt::Graph& graph, const TensorView& x1, const TensorV
 void outer_product_backward(rt::Graph& graph, const TensorView& dz, const TensorView& x1, const TensorView& x2,
                             const TensorView& dx1, const TensorView& dx2, OuterProductAccumulate accumulate) {
   const char* op = "outer_product_backward";
-  const Dims d = dims(op, x1, x2);
+  const OuterDims d = dims(op, x1, x2);
   check_shape(op, "dz", dz, {d.batch, d.rows * d.cols});
   const bool want1 = dx1.view.buffer != nullptr, want2 = dx2.view.buffer != nullptr;
   auto check_grad = [&](const char* name, const TensorView& dx, const Shape& shape) {

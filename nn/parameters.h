@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,5 +58,11 @@ class Parameters {
   bool allocated_ = false;
   Tensor values_, grads_, m_, v_;
 };
+
+// The entry's part of a flat array laid out as the parameters' buffers (a CPU reference's values).
+inline std::vector<double> entry_slice(std::span<const double> flat, const Parameters::Entry& e) {
+  return {flat.begin() + static_cast<std::ptrdiff_t>(e.offset),
+          flat.begin() + static_cast<std::ptrdiff_t>(e.offset + numel(e.shape))};
+}
 
 }  // namespace ptn::nn

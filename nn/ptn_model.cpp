@@ -8,9 +8,6 @@ namespace {
 
 bool is_encoder(const std::string& name) { return name.rfind("encoder.", 0) == 0; }
 
-std::vector<double> slice(std::span<const double> flat, const Parameters::Entry& e) {
-  return {flat.begin() + e.offset, flat.begin() + e.offset + numel(e.shape)};
-}
 
 }  // namespace
 
@@ -133,7 +130,7 @@ std::vector<std::vector<double>> PtnModel::forward_reference(std::span<const dou
     const Layer& l = layers_[i];
     const Parameters::Entry &we = params_.entry(l.name + ".weight"), &be = params_.entry(l.name + ".bias");
     const std::vector<double> x = i == 0 ? std::vector<double>(input.begin(), input.end()) : out.back();
-    const std::vector<double> w = slice(values, we), b = slice(values, be);
+    const std::vector<double> w = entry_slice(values, we), b = entry_slice(values, be);
     switch (l.kind) {
       case Layer::Conv2d: out.push_back(conv2d_forward_reference(x, l.in_shape, w, we.shape, b, l.conv)); break;
       case Layer::Linear: out.push_back(linear_forward_reference(x, l.in_shape, w, we.shape, b, l.activation)); break;
@@ -156,7 +153,7 @@ std::vector<double> PtnModel::backward_reference(std::span<const double> values,
     activation_backward_reference(l.activation, outputs[i], dy, dy);
     const Parameters::Entry &we = params_.entry(l.name + ".weight"), &be = params_.entry(l.name + ".bias");
     const std::vector<double> x = i == 0 ? std::vector<double>(input.begin(), input.end()) : outputs[i - 1];
-    const std::vector<double> w = slice(values, we);
+    const std::vector<double> w = entry_slice(values, we);
     std::vector<double> dw, dx;
     switch (l.kind) {
       case Layer::Conv2d:

@@ -10,10 +10,6 @@
 namespace ptn::nn {
 namespace {
 
-std::vector<double> slice(std::span<const double> flat, const Parameters::Entry& e) {
-  return {flat.begin() + e.offset, flat.begin() + e.offset + numel(e.shape)};
-}
-
 ChainLayer linear(std::string name, std::uint32_t batch, std::uint32_t in, std::uint32_t out) {
   return {ChainLayer::Linear, std::move(name), {batch, in}, {batch, out}, Activation::Relu, 0, {}};
 }
@@ -133,8 +129,8 @@ RotatorReference RotatorModel::forward_reference(std::span<const double> values,
   r.viewpoint = viewpoint_.forward_reference(p, values, r.trunk.back());
   r.h.push_back(r.viewpoint.back());
   for (std::uint32_t k = 0; k < config_.steps; ++k) {
-    r.h.push_back(bilinear_forward_reference(r.h.back(), action_reference(actions, k), slice(values, we), we.shape,
-                                             slice(values, be), Activation::Relu));
+    r.h.push_back(bilinear_forward_reference(r.h.back(), action_reference(actions, k), entry_slice(values, we), we.shape,
+                                             entry_slice(values, be), Activation::Relu));
     std::vector<double> c(r.identity.back().size() + r.h.back().size());
     concat_forward_reference(r.identity.back(), r.h.back(), B, c);
     r.concat.push_back(std::move(c));
@@ -165,7 +161,7 @@ std::vector<double> RotatorModel::backward_reference(std::span<const double> val
     for (std::size_t i = 0; i < dnext.size(); ++i) dh[i] += dnext[i];
     activation_backward_reference(Activation::Relu, r.h[k + 1], dh, dh);
     const BilinearReferenceGrads bg =
-        bilinear_backward_reference(r.h[k], action_reference(actions, k), slice(values, we), we.shape, dh);
+        bilinear_backward_reference(r.h[k], action_reference(actions, k), entry_slice(values, we), we.shape, dh);
     for (std::size_t i = 0; i < bg.dweight.size(); ++i) grads[we.offset + i] += bg.dweight[i];
     for (std::size_t i = 0; i < bg.dbias.size(); ++i) grads[be.offset + i] += bg.dbias[i];
     dnext = bg.dx1;

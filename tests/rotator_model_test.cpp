@@ -60,26 +60,9 @@ TEST_F(VkTest, RotatorModelMatchesTheReferenceAndFiniteDifferences) {
     for (std::uint32_t k = 0; k < kSteps; ++k) l += dot(dimages[k], r.image[k].back()) + dot(dmasks[k], r.mask[k].back());
     return l;
   };
-  std::uint32_t seed = 700;
-  for (const auto& e : p.entries()) {
-    const std::size_t n = nn::numel(e.shape);
-    const std::vector<double> want(grad.begin() + e.offset, grad.begin() + e.offset + n);
-    const std::vector<float> got(device_grad.begin() + e.offset, device_grad.begin() + e.offset + n);
-    // fp32 against fp64 through up to 14 layers and 3 steps: relative L2 error below 1e-3.
-    EXPECT_LT(nn::relative_l2_error(got, want), 1e-3) << e.name;
-    // The reference against central differences along a random direction in the tensor.
-    const auto r = random_floats(n, seed++, -1.0f, 1.0f);
-    std::vector<double> plus = theta_d, minus = theta_d;
-    double analytic = 0;
-    const double eps = 1e-6;
-    for (std::size_t i = 0; i < n; ++i) {
-      analytic += grad[e.offset + i] * r[i];
-      plus[e.offset + i] += eps * r[i];
-      minus[e.offset + i] -= eps * r[i];
-    }
-    const double numeric = (loss(plus) - loss(minus)) / (2 * eps);
-    EXPECT_NEAR(numeric, analytic, 1e-4 * std::abs(analytic) + 1e-6) << e.name;
-  }
+  // fp32 against fp64 through up to 14 layers and 3 steps: relative L2 error below 1e-3; the
+  // reference against central differences to 1e-4 relative.
+  expect_gradients_match(p, device_grad, grad, loss, theta_d, 700, {1e-3, 1e-4, 1e-6});
 }
 
 // ptn-train --encoder takes the encoder.* tensors of a pre-training checkpoint: they must

@@ -97,30 +97,13 @@ TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
   const auto [loss, grad] = loss_and_grad(theta_d, true);
   EXPECT_NEAR(device_loss.total(), loss, 1e-4 * loss);
 
-  std::uint32_t seed = 500;
-  for (const auto& e : p.entries()) {
-    const std::size_t n = nn::numel(e.shape);
-    const std::vector<double> want(grad.begin() + e.offset, grad.begin() + e.offset + n);
-    const std::vector<float> got(device_grad.begin() + e.offset, device_grad.begin() + e.offset + n);
-    // fp32 against fp64 through up to nine layers: relative L2 error below 1e-3.
-    EXPECT_LT(nn::relative_l2_error(got, want), 1e-3) << e.name;
-
-    // Finite differences in double along a random direction within the tensor. Steps of
-    // 1e-6 rarely cross a ReLU kink or an argmax switch, but the loss (about 1e5 here)
-    // loses about 3e-5 to rounding at that step: agreement to 3e-3 relative plus 5e-5
-    // (measured: at most 1.2e-3 relative). A wrong term would be off by far more.
-    const auto r = random_floats(n, seed++, -1.0f, 1.0f);
-    std::vector<double> plus = theta_d, minus = theta_d;
-    double analytic = 0;
-    const double eps = 1e-6;
-    for (std::size_t i = 0; i < n; ++i) {
-      analytic += grad[e.offset + i] * r[i];
-      plus[e.offset + i] += eps * r[i];
-      minus[e.offset + i] -= eps * r[i];
-    }
-    const double numeric = (loss_and_grad(plus, false).first - loss_and_grad(minus, false).first) / (2 * eps);
-    EXPECT_NEAR(numeric, analytic, 3e-3 * std::abs(analytic) + 5e-5) << e.name;
-  }
+  // fp32 against fp64 through up to nine layers: relative L2 error below 1e-3. Steps of 1e-6
+  // rarely cross a ReLU kink or an argmax switch, but the loss (about 1e5 here) loses about
+  // 3e-5 to rounding at that step: agreement to 3e-3 relative plus 5e-5 (measured: at most
+  // 1.2e-3 relative). A wrong term would be off by far more.
+  expect_gradients_match(
+      p, device_grad, grad, [&](const std::vector<double>& v) { return loss_and_grad(v, false).first; }, theta_d, 500,
+      {1e-3, 3e-3, 5e-5});
 }
 
 // Two whole steps (gradient and Adam) on the device against the same two steps on the

@@ -81,6 +81,36 @@ inline std::vector<float> spread_parameters(const nn::Parameters& p, std::uint32
 }
 
 // Relative L2 error of a device result against a double-precision reference.
+// A whole model's gradient check, per parameter tensor: the device's gradient against the
+// double reference's (relative L2 below device_tol), and the reference's against central
+// differences of `loss` (step 1e-6) along a random direction within the tensor (within
+// fd_rel relative plus fd_abs).
+struct GradientTolerances {
+  double device, fd_rel, fd_abs;
+};
+inline void expect_gradients_match(const nn::Parameters& p, const std::vector<float>& device_grad,
+                                   const std::vector<double>& grad,
+                                   const std::function<double(const std::vector<double>&)>& loss,
+                                   const std::vector<double>& theta, std::uint32_t seed, GradientTolerances tol) {
+  for (const auto& e : p.entries()) {
+    const std::size_t n = nn::numel(e.shape);
+    const auto at = static_cast<std::ptrdiff_t>(e.offset), end = static_cast<std::ptrdiff_t>(e.offset + n);
+    const std::vector<double> want(grad.begin() + at, grad.begin() + end);
+    EXPECT_LT(nn::relative_l2_error(std::vector<float>(device_grad.begin() + at, device_grad.begin() + end), want), tol.device)
+        << e.name;
+    const auto r = random_floats(n, seed++, -1.0f, 1.0f);
+    std::vector<double> plus = theta, minus = theta;
+    double analytic = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      analytic += want[i] * r[i];
+      plus[e.offset + i] += 1e-6 * r[i];
+      minus[e.offset + i] -= 1e-6 * r[i];
+    }
+    const double numeric = (loss(plus) - loss(minus)) / 2e-6;
+    EXPECT_NEAR(numeric, analytic, tol.fd_rel * std::abs(analytic) + tol.fd_abs) << e.name;
+  }
+}
+
 inline double rel_l2(const std::vector<float>& got, const std::vector<double>& want) {
   return nn::relative_l2_error(got, want);
 }
