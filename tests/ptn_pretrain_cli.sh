@@ -13,12 +13,14 @@ trap 'rm -rf "$dir"' EXIT
 "$data" synth --categories chair --count 5 --views 8 --test-share 0 --val-share 0.2 --out "$dir/d" >/dev/null 2>&1
 tiny="--data $dir/d --f-dim 2 --curriculum 1,2 --batches 2,2 --steps 3 --checkpoint-every 2 --log-every 1"
 "$pretrain" $tiny --out "$dir/a" >"$dir/out" 2>&1 || { echo "pre-training failed: $(cat "$dir/out")"; exit 1; }
-for f in log.jsonl loss.png strip-stage1-rnn1.png strip-stage2-rnn2.png step-00000002.safetensors \
+for f in log.jsonl loss.png mask_iou.json strip-stage1-rnn1.png strip-stage2-rnn2.png step-00000002.safetensors \
     step-00000003.safetensors step-00000004.safetensors step-00000006.safetensors; do
   [ -s "$dir/a/$f" ] || { echo "missing $f"; exit 1; }
 done
 [ "$(grep -c '"step"' "$dir/a/log.jsonl")" -eq 6 ] || { echo "the log has $(grep -c step "$dir/a/log.jsonl") lines, want 6"; exit 1; }
 grep -q '"stage":2,"step":6,"turns":2' "$dir/a/log.jsonl" || { echo "no stage-2 line: $(tail -1 "$dir/a/log.jsonl")"; exit 1; }
+grep -q '"stage 2"' "$dir/a/mask_iou.json" && grep -q '"turns": 2' "$dir/a/mask_iou.json" ||
+  { echo "mask_iou.json: $(cat "$dir/a/mask_iou.json")"; exit 1; }
 # Resumed from step 2 (inside stage 1) and from step 3 (the end of stage 1).
 for from in 2 3; do
   mkdir "$dir/r$from"

@@ -100,10 +100,12 @@ void put_tile(data::Image& image, std::uint32_t row, std::uint32_t col, std::spa
       }
 }
 
-// Per object (up to 4): the input, then the predicted and the true image 1, 2, 4, ... K turns
-// ahead; below, the predicted and true masks.
-void write_strip(const fs::path& path, rt::Context& ctx, const nn::RotatorModel& model, rt::Graph& forward,
-                 const data::Dataset& d, const run::ViewWalks& walks) {
+// The stage's model on the first objects of `d`, each turned from the walks' first start:
+// writes the strip (per object, up to 4: the input, then the predicted and the true image 1,
+// 2, 4, ... K turns ahead; below, the predicted and true masks) and returns the mean mask
+// IoU (threshold 0.5) over those objects at every turn.
+std::vector<double> evaluate_stage(const fs::path& path, rt::Context& ctx, const nn::RotatorModel& model,
+                                   rt::Graph& forward, const data::Dataset& d, const run::ViewWalks& walks) {
   const std::uint32_t B = model.config().batch, K = model.config().steps, S = nn::kImageSize;
   std::vector<run::PretrainSample> samples;
   for (std::uint32_t b = 0; b < B; ++b) samples.push_back({std::min<std::uint32_t>(b, d.size() - 1), 0});
@@ -132,6 +134,32 @@ void write_strip(const fs::path& path, rt::Context& ctx, const nn::RotatorModel&
     }
   }
   data::write_png(path, strip);
+  const std::uint32_t distinct = std::min<std::uint32_t>(B, static_cast<std::uint32_t>(d.size()));
+  std::vector<double> iou(K, 0.0);
+  for (std::uint32_t k = 0; k < K; ++k) {
+    const std::vector<float> pm = ctx.download<float>(model.mask(k).buffer());
+    for (std::uint32_t b = 0; b < distinct; ++b) {
+      std::size_t both = 0, either = 0;
+      for (std::size_t i = 0; i < plane; ++i) {
+        const bool p = pm[b * plane + i] > 0.5f, t = host.target_masks[(k * B + b) * plane + i] > 0.5f;
+        both += p && t;
+        either += p || t;
+      }
+      iou[k] += (either ? double(both) / double(either) : 1.0) / distinct;
+    }
+  }
+  return iou;
+}
+
+// mask_iou.json: per stage, the validation mask IoU at every turn; rewritten whole.
+void record_mask_iou(const fs::path& path, std::size_t stage, std::uint32_t turns, const std::vector<double>& iou) {
+  nlohmann::json j = nlohmann::json::object();
+  if (std::ifstream in(path); in) j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) j = nlohmann::json::object();
+  j["stage " + std::to_string(stage)] = {{"turns", turns}, {"mask_iou_per_turn", iou}};
+  const fs::path tmp = path.string() + ".tmp";
+  std::ofstream(tmp, std::ios::trunc) << j.dump(2) << "\n";
+  fs::rename(tmp, path);
 }
 
 }  // namespace
@@ -246,11 +274,13 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
       }
     }
     values = ctx.download<float>(model.parameters().all_values().view);
-    write_strip(run_dir / ("strip-stage" + std::to_string(s + 1) + "-rnn" + std::to_string(K) + ".png"), ctx, model,
-                forward, val_set ? *val_set : train_set, walks[s]);
+    const std::vector<double> iou =
+        evaluate_stage(run_dir / ("strip-stage" + std::to_string(s + 1) + "-rnn" + std::to_string(K) + ".png"), ctx,
+                       model, forward, val_set ? *val_set : train_set, walks[s]);
+    record_mask_iou(run_dir / "mask_iou.json", s + 1, K, iou);
   }
   progress.finish();
-  std::printf("run %s: %llu steps; checkpoints, log.jsonl, loss.png and a strip per stage\n", run_dir.string().c_str(),
+  std::printf("run %s: %llu steps; checkpoints, log.jsonl, loss.png, mask_iou.json and a strip per stage\n", run_dir.string().c_str(),
               static_cast<unsigned long long>(total));
   return 0;
 }
