@@ -45,6 +45,10 @@ std::pair<float, float> TrainOptions::lambdas() const {
 }
 
 std::vector<std::uint32_t> TrainOptions::view_indices(std::uint32_t stored, double azimuth_step) const {
+  return view_subset(views, stored, azimuth_step);
+}
+
+std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step) {
   std::vector<std::uint32_t> v;
   const auto every = [&](double degrees) { return std::max<std::uint32_t>(1, std::lround(degrees / azimuth_step)); };
   if (views == "all") {

@@ -42,6 +42,10 @@ struct TrainOptions {
   static TrainOptions from_json(const nlohmann::json& j);
 };
 
+// The view indices among `stored` views that `views` names (all, narrow, sparse or a list);
+// throws std::invalid_argument for a bad list. TrainOptions::view_indices and ptn-pretrain use it.
+std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step);
+
 // Applies a named preset: "paper" (f_dim 64, batch 6, 24 views, the original's recipe)
 // or "small" (f_dim 16, batch 6, 24 views, He initialisation, output bias -3, lr 1e-3,
 // no weight decay: the CPU and CI configuration); false for an unknown name.
