@@ -56,7 +56,20 @@ void conv2d_backward_data(rt::Graph& g, const TensorView& dy, const TensorView& 
   const ConvGeometry geo = geometry(dx.shape, w.shape, p);
   check_shape("conv2d_backward_data", "dy", dy, conv2d_output_shape(dx.shape, w.shape, p));
   check_shape("conv2d_backward_data", "dx", dx, dx.shape);
-  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "conv2d_backward_data"));
+  ConvOptions o = conv_options(p, "conv2d_backward_data");
+  // Stride 1: dx is dy convolved with the weight transposed and flipped, padded by
+  // kernel - 1 - pad: one GEMM and no column buffer, where the scatter would run a GEMM
+  // of k = output channels (3 in the decoders' last layers) and a col2im pass.
+  if (p.stride == std::array<std::uint32_t, 2>{1, 1} && p.padding[0] < w.shape[2] && p.padding[1] < w.shape[3]) {
+    ConvGeometry flipped = geo;
+    std::swap(flipped.small, flipped.large);
+    std::swap(flipped.small_c, flipped.large_c);
+    flipped.pad = {0, w.shape[2] - 1 - p.padding[0], w.shape[3] - 1 - p.padding[1]};
+    o.flip = true;
+    conv_gather(g, flipped, w.view, dy.view, {}, dx.view, o);
+    return;
+  }
+  conv_scatter(g, geo, w.view, dy.view, {}, dx.view, o);
 }
 
 void conv2d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,

@@ -1,6 +1,7 @@
 #include "nn/conv_gemm.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "nn/launch.h"
 #include "ptn_nn_shaders.h"
@@ -12,12 +13,18 @@ namespace {
 // How the lanes variant may read A (kGemmALayout in gemm.glsl).
 enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
 
+// CPU devices run GEMMs of fewer rows than this with the columns variant.
+constexpr std::uint64_t kColumnsBelowRows = 32;
+
 // bias_grad sums at most this many elements per channel in one invocation.
 constexpr double kSerialBiasSum = 256;
 
 // Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
+// Columns: one subgroup of lanes, 8 rows, 8 columns each.
 // 16 columns per tile (kGemmWide) unless N is small, as for linear layers (N = batch).
 bool wide(std::uint64_t n) { return n >= 16; }
+
+std::uint32_t variant_constant(GemmVariant v) { return v == GemmVariant::Tiled ? 1 : v == GemmVariant::Columns ? 2 : 0; }
 
 rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n) {
   rt::KernelSpec spec;
@@ -26,8 +33,9 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
     spec.constants = {{3, 1}, {4, 1024}};
     spec.shared_memory = 2 * 1024 * sizeof(float);
   } else {
+    const bool lanes = v == GemmVariant::Lanes;
     spec.workgroup = {subgroup_workgroup(ctx), 1, 1};
-    spec.constants = {{3, 0}, {4, 1}, {5, layout}, {6, wide(n) ? 1u : 0u}};
+    spec.constants = {{3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }
   return spec;
@@ -40,14 +48,14 @@ struct GemmBuilds {
   const rt::ShaderCode& texel4;  // and A as rgba32f texels
 };
 
-// The build to run: the lanes variant reads its inputs as texel buffers where they fit,
-// A 4 floats a texel where it is read in runs of 4 (lavapipe loads texels without its
-// loop over the lanes: 1.2-2x), the tiled variant as storage buffers.
+// The build to run: the CPU variants read their inputs as texel buffers where they fit,
+// lanes A 4 floats a texel where it is read in runs of 4 (lavapipe loads texels without
+// its loop over the lanes: 1.2-2x), the tiled variant as storage buffers.
 const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout layout, const GemmBuilds& builds,
                                 rt::BufferView a, rt::BufferView b) {
   const rt::Limits& l = ctx.limits();
-  if (v != GemmVariant::Lanes || !rt::fits_texel_view(l, b)) return builds.storage;
-  if (layout != kAScalar && rt::fits_texel_view(l, a, 4)) return builds.texel4;
+  if (v == GemmVariant::Tiled || !rt::fits_texel_view(l, b)) return builds.storage;
+  if (v == GemmVariant::Lanes && layout != kAScalar && rt::fits_texel_view(l, a, 4)) return builds.texel4;
   return rt::fits_texel_view(l, a) ? builds.texel : builds.storage;
 }
 
@@ -59,7 +67,11 @@ std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
 
 std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                                          std::uint32_t tiles) {
-  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : 8ull * k.workgroup()[0], tn = v == GemmVariant::Tiled ? 64 : (wide(n) ? 16ull : 8ull) * tiles;
+  const std::uint64_t lanes = k.workgroup()[0];
+  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : v == GemmVariant::Columns ? 8 : 8 * lanes;
+  const std::uint64_t tn = v == GemmVariant::Tiled   ? 64
+                           : v == GemmVariant::Columns ? 8 * lanes * tiles
+                                                       : (wide(n) ? 16ull : 8ull) * tiles;
   const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
   if (gm > UINT32_MAX || gn > UINT32_MAX) throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
   return {static_cast<std::uint32_t>(gm), static_cast<std::uint32_t>(gn), 1};
@@ -99,7 +111,7 @@ std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.
 void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                    std::uint64_t K, std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work,
                    const std::string& name) {
-  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : 4;  // k per loop iteration
+  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : v == GemmVariant::Columns ? 1 : 4;  // k per loop iteration
   const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
   const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
   const std::uint32_t tiles = n_tiles(v, std::min(K, chunk));
@@ -123,10 +135,24 @@ void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64
   }
 }
 
+// PTN_GEMM_VARIANT=lanes|tiled|columns in place of Auto, to compare the variants on a device.
+GemmVariant variant_from_environment() {
+  const char* env = std::getenv("PTN_GEMM_VARIANT");
+  if (!env || !*env) return GemmVariant::Auto;
+  const std::string name = env;
+  if (name == "lanes") return GemmVariant::Lanes;
+  if (name == "tiled") return GemmVariant::Tiled;
+  if (name == "columns") return GemmVariant::Columns;
+  throw rt::Error("PTN_GEMM_VARIANT is \"" + name + "\"; expected lanes, tiled or columns");
+}
+
 }  // namespace
 
-GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v) {
-  if (v == GemmVariant::Auto) v = ctx.info().type == "CPU" ? GemmVariant::Lanes : GemmVariant::Tiled;
+GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v, std::uint64_t rows) {
+  if (v == GemmVariant::Auto) v = variant_from_environment();
+  if (v == GemmVariant::Auto && ctx.info().type == "CPU")
+    v = rows < kColumnsBelowRows ? GemmVariant::Columns : GemmVariant::Lanes;
+  if (v == GemmVariant::Auto) v = GemmVariant::Tiled;
   // The tiled core needs 256 invocations and 8 KiB of shared memory.
   if (v == GemmVariant::Tiled &&
       (ctx.limits().max_workgroup_invocations < 256 || ctx.limits().max_workgroup_size[0] < 16 ||
@@ -138,16 +164,16 @@ GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v) {
 void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
                  rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o) {
   check_geometry("conv_gather", geo);
-  const GemmVariant v = resolve_variant(g.context(), o.variant);
-  // A = weight [small_c][large_c * taps], contiguous along k.
-  const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongK : kAScalar;
+  const GemmVariant v = resolve_variant(g.context(), o.variant, geo.small_c);
+  // A = weight [small_c][large_c * taps], contiguous along k (flipped: backwards).
+  const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 && !o.flip ? kAAlongK : kAScalar;
   const rt::Kernel& k =
       g.context().kernel(gemm_code(g.context(), v, layout,
                                    {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
                                    weight, large),
                          gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
   const bool has_bias = bias.buffer != nullptr;
-  const auto push = push_of(geo, o, has_bias ? CONV_FLAG_BIAS : 0u);
+  const auto push = push_of(geo, o, (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
                 {rt::in(weight), rt::in(large), rt::in(has_bias ? bias : weight),
                  o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
@@ -158,10 +184,10 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
                   rt::BufferView bias, rt::BufferView out_large, const ConvOptions& o) {
   check_geometry("conv_scatter", geo);
   rt::Context& ctx = g.context();
-  const GemmVariant v = resolve_variant(ctx, o.variant);
   // A = weight [small_c][large_c * taps] read transposed, contiguous along m.
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
+  const GemmVariant v = resolve_variant(ctx, o.variant, m);
   const rt::Kernel& gemm = ctx.kernel(
       gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small),
       gemm_spec(ctx, v, layout, n));
@@ -184,7 +210,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
   // Columns as texel buffers where they fit, on CPU devices (conv_col2im.comp).
   const rt::Kernel& col2im = ctx.kernel(
-      v == GemmVariant::Lanes && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel : shaders::conv_col2im,
+      v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel : shaders::conv_col2im,
       elementwise_spec(ctx));
   const bool has_bias = bias.buffer != nullptr;
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
@@ -213,7 +239,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
 void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,
                       rt::BufferView grad, const ConvOptions& o) {
   check_geometry("conv_weight_grad", geo);
-  const GemmVariant v = resolve_variant(g.context(), o.variant);
+  const GemmVariant v = resolve_variant(g.context(), o.variant, geo.small_c);
   // A = small [batch][small_c][positions] with k = (batch, position): contiguous along
   // k within a batch when positions are a multiple of 4, along m with one position.
   const std::uint64_t S = geo.small_size();

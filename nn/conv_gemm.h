@@ -14,11 +14,12 @@
 namespace ptn::nn {
 
 
-// How the GEMM core runs: Auto picks Lanes on CPU devices and Tiled on GPUs.
-enum class GemmVariant { Auto, Lanes, Tiled };
-// The variant that runs for `v` on this device: Auto resolved, Tiled where the device
-// lacks its workgroup size or shared memory.
-GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v);
+// How the GEMM core runs (shaders/gemm.glsl): Auto picks Tiled on GPUs, and on CPU
+// devices Lanes, or Columns for GEMMs of fewer rows than a Lanes workgroup covers.
+enum class GemmVariant { Auto, Lanes, Tiled, Columns };
+// The variant that runs for `v` on this device, for a GEMM of `rows` rows (M): Auto
+// resolved, Lanes where the device lacks Tiled's workgroup size or shared memory.
+GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v, std::uint64_t rows = UINT64_MAX);
 
 using Dims3 = std::array<std::uint32_t, 3>;
 
@@ -38,6 +39,7 @@ struct ConvOptions {
   bool accumulate = false;  // add to the output instead of overwriting it
   GemmVariant variant = GemmVariant::Auto;
   std::string name;         // node name in profiles
+  bool flip = false;        // conv_gather: weight [large_c][small_c][taps], taps reversed
 };
 
 // Options for a launch of a layer whose params carry a GemmVariant `variant`.
@@ -47,7 +49,8 @@ ConvOptions conv_options(const Params& p, const char* name, bool accumulate = fa
   return {activation, accumulate, p.variant, name};
 }
 
-// out_small = act(bias + sum W * large) (bias may be an empty view).
+// out_small = act(bias + sum W * large) (bias may be an empty view); with o.flip, the
+// weight read transposed and flipped (the backward-data of a stride-1 convolution).
 void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView large,
                  rt::BufferView bias, rt::BufferView out_small, const ConvOptions& o);
 // large = act(bias + transposed convolution of small), through a column buffer the graph keeps.

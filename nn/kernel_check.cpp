@@ -32,7 +32,9 @@ struct Input {
 };
 
 constexpr double kTolerance = 1e-5;
-const char* variant_name(GemmVariant v) { return v == GemmVariant::Lanes ? "lanes" : "tiled"; }
+const char* variant_name(GemmVariant v) {
+  return v == GemmVariant::Lanes ? "lanes" : v == GemmVariant::Columns ? "columns" : "tiled";
+}
 
 void check_conv2d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
   const Shape xs{2, 3, 13, 11}, ws{5, 3, 3, 4};
@@ -273,7 +275,7 @@ double relative_l2_error(const std::vector<float>& got, const std::vector<double
 
 std::vector<KernelCheck> check_kernels(rt::Context& context) {
   std::vector<KernelCheck> out;
-  for (GemmVariant v : {GemmVariant::Lanes, GemmVariant::Tiled}) {
+  for (GemmVariant v : {GemmVariant::Lanes, GemmVariant::Tiled, GemmVariant::Columns}) {
     check_conv2d(context, v, out);
     check_conv_transpose3d(context, v, out);
     check_linear(context, v, out);

@@ -38,7 +38,7 @@ bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, con
   rt::Context& ctx = g.context();
   // CPU devices: one subgroup a workgroup, 8 rows per invocation, and many runs per
   // workgroup (lavapipe's cost per workgroup); GPUs: 64 invocations, 4 rows, one run.
-  const bool cpu = resolve_variant(ctx, p.variant) == GemmVariant::Lanes;
+  const bool cpu = resolve_variant(ctx, p.variant) != GemmVariant::Tiled;
   rt::KernelSpec spec;
   spec.workgroup = {cpu ? subgroup_workgroup(ctx) : std::min(64u, ctx.limits().max_workgroup_invocations), 1, 1};
   const std::uint32_t rows = cpu ? 8 : 4;

@@ -2,7 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_shuffle : require
 // out_small[b][sc][s] = act(bias[sc] + sum_{lc, tap} W[sc][lc][tap] * large[b][lc][s*stride - pad + tap]).
-// conv2d forward, conv_transpose3d backward-data, linear forward.
+// conv2d forward, conv_transpose3d backward-data, linear forward. With CONV_FLAG_FLIP
+// it reads W[lc][sc][taps - 1 - tap] instead: conv2d's backward-data at stride 1 is the
+// gather convolution of dy with the weight transposed and flipped, no column buffer.
 #include "kernel.glsl"
 #include "conv_common.glsl"
 
@@ -17,7 +19,9 @@ layout(binding = 2) readonly buffer Bias { float bias[]; };
 #define GEMM_K (pc.p.large_c * conv_taps())
 
 struct GemmCol { ivec3 origin; uint large_base; uint out_base; bool valid; };
-struct GemmK { uint k; uint channel_offset; ivec3 tap; };
+struct GemmK { uint k; uint channel_offset; ivec3 tap; uint a_at; };
+
+bool conv_flip() { return (pc.p.flags & CONV_FLAG_FLIP) != 0; }
 
 GemmCol gemm_col(uint n) {
   GemmCol c;
@@ -31,19 +35,23 @@ GemmCol gemm_col(uint n) {
 bool gemm_col_valid(GemmCol c) { return c.valid; }
 
 GemmK gemm_k(uint k) {
-  const uint T = conv_taps();
-  return GemmK(k, (k / T) * conv_large_size(), ivec3(conv_unflatten(k % T, pc.p.k_h, pc.p.k_w)));
+  const uint T = conv_taps(), c = k / T, t = k % T;
+  const uint a_at = conv_flip() ? c * pc.p.small_c * T + (T - 1 - t) : k;
+  return GemmK(k, c * conv_large_size(), ivec3(conv_unflatten(t, pc.p.k_h, pc.p.k_w)), a_at);
 }
 void gemm_k_next(inout GemmK q) {
   q.k += 1;
   // The tap's w, h, d and then the channel, each carrying into the next.
   const bvec3 wrap = conv_step(q.tap, ivec3(pc.p.k_d, pc.p.k_h, pc.p.k_w));
   if (wrap.x) q.channel_offset += conv_large_size();
+  // Flipped: taps run backwards within a channel, channels are small_c x taps apart.
+  const uint T = conv_taps();
+  q.a_at = !conv_flip() ? q.k : wrap.x ? q.a_at + pc.p.small_c * T + T - 1 : q.a_at - 1;
 }
 
 #define GEMM_A weight
-#define GEMM_A_ROW_STRIDE GEMM_K
-uint gemm_a_at(GemmK q) { return q.k; }
+#define GEMM_A_ROW_STRIDE (conv_flip() ? conv_taps() : GEMM_K)
+uint gemm_a_at(GemmK q) { return q.a_at; }
 
 float gemm_b(GemmK k, GemmCol c) {
   const int i = conv_large_index(c.origin + k.tap);

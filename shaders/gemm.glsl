@@ -17,13 +17,17 @@
 // even a uniform integer division once per lane, and splitting k into channel, tap or
 // position took more time than the FMAs where the sums are long (1.4-2x).
 //
-// Two variants, chosen by specialization constant from the device's type:
+// Three variants, chosen by specialization constant from the device's type and M:
 // - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
 //   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns, so
 //   B's loads and index math are uniform and every loaded A value feeds 8 FMAs.
 //   A is read 4 consecutive floats at a time where its layout allows (kGemmALayout).
 // - kGemmVariant 1, "tiled" (GPUs): 16x16 threads, 64x64 tiles staged through
 //   shared memory 16 k at a time, 4x4 outputs per thread.
+// - kGemmVariant 2, "columns" (CPU devices, M below the lanes variant's rows per
+//   workgroup, e.g. a convolution with 3 output channels): the lanes share 8 rows and
+//   each owns 8 columns, so A's loads are uniform and B's are the lane's own; the lanes
+//   variant would leave all but M of its 8 x lanes rows idle.
 
 layout(constant_id = 3) const uint kGemmVariant = 0;
 layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 1024 for "tiled"
@@ -163,6 +167,36 @@ void gemm_lanes() {
   }
 }
 
+// One k a trip (the launcher sizes the parts of a split sum by kGemmVariant).
+void gemm_columns_tile(uint m0, uint n0) {
+  GemmCol c[8];
+  for (uint j = 0; j < 8; ++j) c[j] = gemm_col(n0 + j);
+  float acc[8][8];
+  for (uint i = 0; i < 8; ++i)
+    for (uint j = 0; j < 8; ++j) acc[i][j] = 0.0;
+  GemmK q = gemm_k(GEMM_K_BEGIN);
+  for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; ++k) {
+    // Rows past M repeat row M - 1: in bounds, computed, never stored.
+    const uint at = gemm_a_at(q);
+    float a[8], b[8];
+    for (uint i = 0; i < 8; ++i) a[i] = gemm_a_load(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE);
+    for (uint j = 0; j < 8; ++j) b[j] = gemm_b(q, c[j]);
+    for (uint i = 0; i < 8; ++i)
+      for (uint j = 0; j < 8; ++j) acc[i][j] = fma(a[i], b[j], acc[i][j]);
+    gemm_k_next(q);
+  }
+  gemm_store8(m0, n0, acc);
+}
+
+void gemm_columns() {
+  const uint m0 = PTN_GROUP_ID.x * 8, lane = gl_LocalInvocationID.x;
+  for (uint t = 0; t < GEMM_N_TILES; ++t) {
+    const uint n0 = ((PTN_GROUP_ID.y * GEMM_N_TILES + t) * gl_WorkGroupSize.x + lane) * 8;
+    if (n0 >= GEMM_N) break;
+    gemm_columns_tile(m0, n0);
+  }
+}
+
 void gemm_tiled() {
   const uint tx = gl_LocalInvocationID.x, ty = gl_LocalInvocationID.y, t = ty * 16 + tx;
   const uint m0 = PTN_GROUP_ID.x * 64, n0 = PTN_GROUP_ID.y * 64;
@@ -202,6 +236,8 @@ void gemm_tiled() {
 void gemm_main() {
   if (kGemmVariant == 0)
     gemm_lanes();
-  else
+  else if (kGemmVariant == 1)
     gemm_tiled();
+  else
+    gemm_columns();
 }

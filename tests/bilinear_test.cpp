@@ -82,6 +82,7 @@ class BilinearTest : public VkTest {
 
 TEST_F(BilinearTest, MatchesTheReferenceWithLanes) { check_all(nn::GemmVariant::Lanes); }
 TEST_F(BilinearTest, MatchesTheReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
+TEST_F(BilinearTest, MatchesTheReferenceWithColumns) { check_all(nn::GemmVariant::Columns); }
 
 // Every gradient on buffers holding values: each adds to them by its own flag.
 TEST_F(BilinearTest, GradientsAccumulateByTheirFlags) {

@@ -1,5 +1,5 @@
-// conv2d forward and backward against the double-precision reference, for both
-// GEMM variants; finite-difference checks of the reference; determinism.
+// conv2d forward and backward against the double-precision reference, for every
+// GEMM variant; finite-difference checks of the reference; determinism.
 #include <cstring>
 
 #include "nn/conv2d.h"
@@ -34,6 +34,11 @@ std::vector<Case> cases() {
       {{3, 7, 9, 10}, {11, 7, 3, 3}, params(1, 1, 0, 0, A::Tanh)},
       {{1, 2, 7, 7}, {3, 2, 7, 7}, params(1, 1, 0, 0, A::Sigmoid)},
       {{2, 5, 17, 6}, {9, 5, 2, 5}, params(3, 2, 0, 1)},
+      // The rotator's decoder layers (3 and 1 output channels) and stride 1 with unequal
+      // pads, whose backward-data is the flipped gather.
+      {{2, 16, 16, 16}, {3, 16, 5, 5}, params(1, 1, 2, 2, A::Tanh)},
+      {{1, 8, 12, 12}, {1, 8, 5, 5}, params(1, 1, 2, 2, A::Sigmoid)},
+      {{2, 4, 9, 8}, {5, 4, 5, 3}, params(1, 1, 1, 2)},
   };
 }
 
@@ -87,6 +92,10 @@ TEST_F(Conv2dTest, MatchesReferenceWithLanesFromStorageBuffers) {
 
 TEST_F(Conv2dTest, MatchesReferenceWithTiled) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Tiled);
+}
+
+TEST_F(Conv2dTest, MatchesReferenceWithColumns) {
+  for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
 }
 
 // The backward references are the gradients of the forward one: central differences

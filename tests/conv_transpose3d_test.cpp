@@ -88,6 +88,10 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithTiled) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Tiled);
 }
 
+TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
+  for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
+}
+
 TEST(ConvTranspose3dReference, OutputShapesFollowPyTorch) {
   nn::ConvTranspose3dParams p;
   EXPECT_EQ(nn::conv_transpose3d_output_shape({6, 512, 3, 3, 3}, {512, 256, 4, 4, 4}, p), (nn::Shape{6, 256, 6, 6, 6}));

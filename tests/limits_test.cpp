@@ -136,18 +136,40 @@ TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
   ctx.upload(tx.buffer(), x);
   ctx.upload(tw.buffer(), w);
   ctx.upload(tb.buffer(), b);
-  for (auto v : {nn::GemmVariant::Lanes, nn::GemmVariant::Tiled}) {
+  for (auto v : {nn::GemmVariant::Lanes, nn::GemmVariant::Tiled, nn::GemmVariant::Columns}) {
     rt::Graph g(ctx);
     nn::linear_forward(g, tx, tw, tb, ty, {nn::Activation::Tanh, v});
     g.run();
     if (v == nn::GemmVariant::Lanes) {
       EXPECT_EQ(g.node_count(), 5u);  // parts of 20 k: half the limit, 4 k per iteration
     }
+    if (v == nn::GemmVariant::Columns) {
+      EXPECT_EQ(g.node_count(), 20u);  // parts of 5 k: one k per iteration
+    }
     EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
                      nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::Activation::Tanh)),
               1e-6);
   }
   EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
+}
+
+// PTN_GEMM_VARIANT replaces Auto: columns splits the same sum into 20 parts, not 5.
+TEST(Limits, GemmVariantFromTheEnvironment) {
+  rt::Context ctx(lowered("loop_iterations=10"));
+  nn::Tensor x(ctx, {3, 100}, "x"), w(ctx, {20, 100}, "w"), y(ctx, {3, 20}, "y");
+  const auto nodes = [&](const char* variant) {
+    ::setenv("PTN_GEMM_VARIANT", variant, 1);
+    struct Unset {
+      ~Unset() { ::unsetenv("PTN_GEMM_VARIANT"); }
+    } unset;
+    rt::Graph g(ctx);
+    nn::linear_forward(g, x, w, {}, y, {});
+    return g.node_count();
+  };
+  EXPECT_EQ(nodes("lanes"), 5u);
+  EXPECT_EQ(nodes("columns"), 20u);
+  EXPECT_NE(error_of([&] { nodes("fast"); }).find("PTN_GEMM_VARIANT is \"fast\"; expected lanes, tiled or columns"),
+            std::string::npos);
 }
 
 TEST(Limits, OverridesOnlyLowerLimits) {

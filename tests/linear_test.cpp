@@ -97,6 +97,8 @@ TEST_F(LinearTest, MatchesReferenceWithLanes) { check_all(nn::GemmVariant::Lanes
 TEST_F(LinearTest, MatchesReferenceWithTiled) { check_all(nn::GemmVariant::Tiled); }
 TEST_F(LinearTest, GradientsAccumulateWithLanes) { check_accumulate_all(nn::GemmVariant::Lanes); }
 TEST_F(LinearTest, GradientsAccumulateWithTiled) { check_accumulate_all(nn::GemmVariant::Tiled); }
+TEST_F(LinearTest, MatchesReferenceWithColumns) { check_all(nn::GemmVariant::Columns); }
+TEST_F(LinearTest, GradientsAccumulateWithColumns) { check_accumulate_all(nn::GemmVariant::Columns); }
 // The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
 TEST_F(LinearTest, MatchesReferenceWithLanesFromStorageBuffers) {
   lower_limits("texel_buffer_elements=1");
