@@ -13,7 +13,8 @@ namespace {
 // How the lanes variant may read A (kGemmALayout in gemm.glsl).
 enum ALayout : std::uint32_t { kAScalar = 0, kAAlongK = 1, kAAlongM = 2 };
 
-// CPU devices run GEMMs of fewer rows than this with the columns variant.
+// CPU devices run GEMMs of fewer rows than this with the columns variant: there the
+// lanes variant leaves more than half its rows idle (docs/kernels.md).
 constexpr std::uint64_t kColumnsBelowRows = 32;
 
 // bias_grad sums at most this many elements per channel in one invocation.

@@ -15,7 +15,7 @@ namespace ptn::nn {
 
 
 // How the GEMM core runs (shaders/gemm.glsl): Auto picks Tiled on GPUs, and on CPU
-// devices Lanes, or Columns for GEMMs of fewer rows than a Lanes workgroup covers.
+// devices Lanes, or Columns for GEMMs of fewer than 32 rows (a Lanes workgroup covers 8 x lanes).
 enum class GemmVariant { Auto, Lanes, Tiled, Columns };
 // The variant that runs for `v` on this device, for a GEMM of `rows` rows (M): Auto
 // resolved, Lanes where the device lacks Tiled's workgroup size or shared memory.

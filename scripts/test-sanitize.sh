@@ -29,7 +29,7 @@ cmake --build "$build" -j"$(nproc)"
 # tests with the device's own, this run with these.
 export PTN_LIMITS=workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128
 status=0
-ctest --test-dir "$build" -j"$(nproc)" --output-on-failure -E '^(kill_resume|ptn_train_learns)$' || status=1
+ctest --test-dir "$build" -j"$(nproc)" --output-on-failure -E '^(kill_resume|kill_resume_pretrain|ptn_train_learns)$' || status=1
 reports=("$build"/sanitizer-reports/*)
 if [ -e "${reports[0]}" ]; then
   echo "sanitizer reports (${#reports[@]}):"

@@ -105,3 +105,6 @@ set_tests_properties(bad_input PROPERTIES TIMEOUT 300 COST 65)
 add_test(NAME kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn_check_run>)
 set_tests_properties(kill_resume PROPERTIES TIMEOUT 400 COST 91)
+add_test(NAME kill_resume_pretrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh
+  $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-pretrain> $<TARGET_FILE:ptn_check_run>)
+set_tests_properties(kill_resume_pretrain PROPERTIES TIMEOUT 400 COST 90)

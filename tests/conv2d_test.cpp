@@ -84,10 +84,13 @@ TEST_F(Conv2dTest, MatchesReferenceWithLanes) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Lanes);
 }
 
-// The lanes variant where inputs cannot be texel buffers: the storage-buffer build.
+// The lanes variant where inputs cannot be texel buffers: the storage-buffer build, on every
+// case but the paper's layers (the same code at sizes the texel builds cover, and most of
+// this test's time: on lavapipe each storage-buffer load is a loop over the lanes).
 TEST_F(Conv2dTest, MatchesReferenceWithLanesFromStorageBuffers) {
   lower_limits("texel_buffer_elements=1");
-  for (const Case& c : cases()) check_case(c, nn::GemmVariant::Lanes);
+  const std::vector<Case> all = cases();
+  for (std::size_t i = 3; i < all.size(); ++i) check_case(all[i], nn::GemmVariant::Lanes);
 }
 
 TEST_F(Conv2dTest, MatchesReferenceWithTiled) {

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# kill_resume.sh PTN_DATA PTN_TRAIN PTN_CHECK_RUN [SEED]: crash safety of ptn-train.
+# kill_resume.sh PTN_DATA PROGRAM PTN_CHECK_RUN [SEED]: crash safety of ptn-train or
+# ptn-pretrain (PROGRAM, told apart by its name; the curriculum 1,2 for ptn-pretrain).
 #  1. SIGKILL at seeded random moments (during start-up, between steps, and inside a checkpoint
 #     write, caught by watching for its temporary file), each time resumed with --resume: every
 #     checkpoint on disk reads back after every kill (PTN_CHECK_RUN), no resume has to skip a
@@ -17,7 +18,16 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$data" synth --count 4 --views 4 --test-share 0 --threads 1 --out "$dir/d" >/dev/null 2>&1
 # f_dim 4: 1.8 MB checkpoints, written and fsynced in milliseconds: long enough to be caught
 # in the middle by a 2 ms poll, small enough for 40 steps in about 10 s.
-opts=(--data "$dir/d" --f-dim 4 --batch 2 --views 0,1,2,3 --seed 5 --eval-every 0 --log-every 1)
+# run_steps N: the options for a run of N steps in all; resume_steps N: a resume's.
+if [ "$(basename "$train")" = ptn-pretrain ]; then
+  opts=(--data "$dir/d" --f-dim 4 --curriculum 1,2 --batches 2,2 --seed 5 --log-every 1)
+  run_steps() { echo "--steps $(($1 / 2))"; }  # per stage
+  resume_steps() { :; }                        # the stored curriculum
+else
+  opts=(--data "$dir/d" --f-dim 4 --batch 2 --views 0,1,2,3 --seed 5 --eval-every 0 --log-every 1)
+  run_steps() { echo "--steps $1"; }
+  resume_steps() { echo "--steps $1"; }
+fi
 
 # A pause without a fork: read from a FIFO nobody writes, with a timeout.
 mkfifo "$dir/never"
@@ -34,7 +44,7 @@ wait_for() { while kill -0 "$pid" 2>/dev/null && count "$run" && [ "$n_ckpt" -lt
 # logged FILE: the number of step lines in a log.jsonl, 0 when there is none yet.
 logged() { local n; n=$(grep -c '"step"' "$1" 2>/dev/null) || true; echo "${n:-0}"; }
 
-"$train" "${opts[@]}" --steps "$steps" --checkpoint-every 1 --out "$dir/ref" >/dev/null 2>&1 || fail "uninterrupted run failed"
+"$train" "${opts[@]}" $(run_steps "$steps") --checkpoint-every 1 --out "$dir/ref" >/dev/null 2>&1 || fail "uninterrupted run failed"
 final=$(printf 'step-%08d.safetensors' "$steps")
 
 # --- 1. SIGKILL and resume ----------------------------------------------------------------
@@ -44,8 +54,8 @@ run=$dir/run kills=0 mid_write=0
 for round in $(seq "$rounds"); do
   count "$run"
   before=$n_ckpt
-  if [ "$before" -eq 0 ]; then cmd=("$train" "${opts[@]}" --steps "$steps" --checkpoint-every 1 --out "$run")
-  else cmd=("$train" --resume "$run" --steps "$steps"); fi
+  if [ "$before" -eq 0 ]; then cmd=("$train" "${opts[@]}" $(run_steps "$steps") --checkpoint-every 1 --out "$run")
+  else cmd=("$train" --resume "$run" $(resume_steps "$steps")); fi
   kinds=(startup steps write)
   kind=${kinds[RANDOM % 3]}
   touch "$dir/launched"
@@ -90,7 +100,7 @@ for round in $(seq "$rounds"); do
   printf 'round %2d: SIGKILL %-7s %-52s -> %2d checkpoints, all readable, newest %s%s\n' "$round" "$kind" "($what)" \
     "$n_ckpt" "${newest:-none}" "${left:+; killed mid-write: $left left}"
 done
-"$train" --resume "$run" --steps "$steps" >"$dir/out" 2>"$dir/err" || fail "the last resume failed: $(cat "$dir/err")"
+"$train" --resume "$run" $(resume_steps "$steps") >"$dir/out" 2>"$dir/err" || fail "the last resume failed: $(cat "$dir/err")"
 grep -q '^warning:' "$dir/err" && fail "the last resume skipped a checkpoint: $(grep '^warning' "$dir/err")"
 cmp "$dir/ref/$final" "$run/$final" || fail "the killed and resumed run differs from the uninterrupted one"
 left=$(cd "$run" && echo *.tmp)
@@ -102,7 +112,7 @@ echo "$kills kills ($mid_write inside a checkpoint write), resumed each time: fi
 
 # --- 2. SIGINT and SIGTERM ------------------------------------------------------------------
 # Checkpoints only at the end, so that the one found after the signal is the signal's.
-sparse=(--checkpoint-every 1000 --steps 12)
+sparse=(--checkpoint-every 1000 $(run_steps 12))
 sparse_final=step-00000012.safetensors
 "$train" "${opts[@]}" "${sparse[@]}" --out "$dir/ref-sparse" >/dev/null 2>&1 || fail "uninterrupted sparse run failed"
 for sig in INT TERM; do

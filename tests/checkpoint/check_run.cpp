@@ -1,6 +1,7 @@
 // ptn_check_run RUN_DIR: for tests/kill_resume.sh, reads back every checkpoint in a run
 // directory as --resume would and prints one line per file (its step); fails with one line
-// when any is unreadable, holds a non-finite value, or its train.step disagrees with its name.
+// when any is unreadable, holds a non-finite value, or its step (train.step, or pretrain.step
+// for ptn-pretrain's) disagrees with its name.
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -18,9 +19,10 @@ int main(int argc, char** argv) {
   try {
     for (const auto& path : ckpt::list_checkpoints(argv[1])) {
       const ckpt::Checkpoint c = ckpt::read_checkpoint(path);
-      const std::uint64_t step = c.u64("train.step").at(0);
+      const std::string counter = c.tensors.count("pretrain.step") ? "pretrain.step" : "train.step";
+      const std::uint64_t step = c.u64(counter).at(0);
       if (step != *ckpt::checkpoint_step(path))
-        throw std::runtime_error(path.string() + ": holds train.step " + std::to_string(step));
+        throw std::runtime_error(path.string() + ": holds " + counter + " " + std::to_string(step));
       if (c.meta("ptn.format") != "ptn-checkpoint 1") throw std::runtime_error(path.string() + ": no PTN format");
       for (const auto& [name, t] : c.tensors)
         if (t.dtype == "F32")
