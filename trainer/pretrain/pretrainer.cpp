@@ -1,10 +1,8 @@
 #include "trainer/pretrain/pretrainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -21,15 +19,14 @@
 #include "trainer/run/model_io.h"
 #include "trainer/run/options.h"
 #include "trainer/run/pretrain_batch.h"
+#include "trainer/run/run_log.h"
+#include "trainer/run/stop_signal.h"
 
 namespace ptn::pretrain {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_pretrain_signal(int) { g_stop = true; }
 
 constexpr const char* kOptionsKey = "ptn.pretrain_options";
 
@@ -60,15 +57,10 @@ std::vector<LogEntry> read_log(const fs::path& path, std::uint64_t up_to) {
   return out;
 }
 
-// Through a temporary file and a rename: a kill leaves the old log or the new one.
 void write_log(const fs::path& path, const std::vector<LogEntry>& log) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    for (const LogEntry& e : log) out << to_json(e).dump() << "\n";
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
+  std::string text;
+  for (const LogEntry& e : log) text += to_json(e).dump() + "\n";
+  run::replace_file(path, text);
 }
 
 void write_curve(const fs::path& path, const std::vector<LogEntry>& log) {
@@ -157,9 +149,7 @@ void record_mask_iou(const fs::path& path, std::size_t stage, std::uint32_t turn
   if (std::ifstream in(path); in) j = nlohmann::json::parse(in, nullptr, false);
   if (!j.is_object()) j = nlohmann::json::object();
   j["stage " + std::to_string(stage)] = {{"turns", turns}, {"mask_iou_per_turn", iou}};
-  const fs::path tmp = path.string() + ".tmp";
-  std::ofstream(tmp, std::ios::trunc) << j.dump(2) << "\n";
-  fs::rename(tmp, path);
+  run::replace_file(path, j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -206,8 +196,7 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
   std::vector<LogEntry> log = resume ? read_log(log_path, start) : std::vector<LogEntry>{};
   write_log(log_path, log);
   data::Rng rng(rng_state);
-  std::signal(SIGINT, on_pretrain_signal);
-  std::signal(SIGTERM, on_pretrain_signal);
+  run::catch_stop_signals();
   std::printf("pre-training %s: f_dim %u, curriculum", run_dir.string().c_str(), o.f_dim);
   for (std::size_t s = 0; s < stages.size(); ++s) std::printf(" RNN-%u (batch %u, %llu steps)", stages[s], batches[s],
                                                               static_cast<unsigned long long>(steps[s]));
@@ -257,7 +246,9 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
       char extra[96];
       std::snprintf(extra, sizeof extra, "stage %zu/%zu (RNN-%u), loss %.4g", s + 1, stages.size(), K, e.loss);
       progress.update(g - start, extra);
-      if (g % o.checkpoint_every == 0 || t + 1 == steps[s] || g_stop) {
+      // Read once: a signal between two reads would stop without the checkpoint.
+      const bool signalled = run::stop_requested();
+      if (g % o.checkpoint_every == 0 || t + 1 == steps[s] || signalled) {
         ckpt::Checkpoint c = run::save_parameters(ctx, model.parameters(), true, o.f_dim);
         c.metadata[kOptionsKey] = o.to_json().dump();
         c.tensors["pretrain.step"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{g}, {1});
@@ -265,7 +256,7 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
         ckpt::write_checkpoint(ckpt::checkpoint_path(run_dir, g), c);
         write_curve(run_dir / "loss.png", log);
       }
-      if (g_stop) {
+      if (signalled) {
         std::printf("\ninterrupted at step %llu; checkpoint written, continue with --resume %s\n",
                     static_cast<unsigned long long>(g), run_dir.string().c_str());
         return 130;

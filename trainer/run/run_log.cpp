@@ -45,18 +45,24 @@ void append_log(const fs::path& path, const LogLine& l) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write the log");
 }
 
-void rewrite_log(const fs::path& path, const std::vector<LogLine>& lines) {
+void replace_file(const fs::path& path, const std::string& text) {
   fs::path tmp = path;
   tmp += ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    for (const LogLine& l : lines) out << log_text(l);
+    out << text;
     out.close();
-    if (!out) throw std::runtime_error(path.string() + ": cannot write the log (" + tmp.string() + ")");
+    if (!out) throw std::runtime_error(path.string() + ": cannot write (" + tmp.string() + ")");
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot write the log: " + ec.message());
+  if (ec) throw std::runtime_error(path.string() + ": cannot write: " + ec.message());
+}
+
+void rewrite_log(const fs::path& path, const std::vector<LogLine>& lines) {
+  std::string text;
+  for (const LogLine& l : lines) text += log_text(l);
+  replace_file(path, text);
 }
 
 void write_loss_curve(const fs::path& path, const std::vector<LogLine>& log) {

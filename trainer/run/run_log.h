@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace ptn::run {
@@ -19,8 +20,10 @@ struct LogLine {
 std::vector<LogLine> read_log(const std::filesystem::path& path, std::uint64_t up_to);
 // Appends one line.
 void append_log(const std::filesystem::path& path, const LogLine& line);
-// Replaces the log by `lines` through a temporary file and a rename, so that a kill at any
-// moment leaves the old log or the new one; throws when the directory cannot be written.
+// Replaces the file at `path` by `text` through a temporary file and a rename, so that a kill
+// at any moment leaves the old file or the new one; throws naming the file when it cannot.
+void replace_file(const std::filesystem::path& path, const std::string& text);
+// Replaces the log by `lines` (replace_file).
 void rewrite_log(const std::filesystem::path& path, const std::vector<LogLine>& lines);
 // The training loss (log scale) and, below it, the validation IoU, as a PNG.
 void write_loss_curve(const std::filesystem::path& path, const std::vector<LogLine>& log);

@@ -1,9 +1,7 @@
 #include "trainer/run/trainer.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -19,15 +17,13 @@
 #include "trainer/run/batch.h"
 #include "trainer/run/model_io.h"
 #include "trainer/run/run_log.h"
+#include "trainer/run/stop_signal.h"
 
 namespace ptn::run {
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
 
 // The host side of one batch, filled while the device runs the previous step.
 struct HostBatch {
@@ -170,8 +166,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     write_loss_curve(run_dir / "loss.png", log);
   };
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  catch_stop_signals();
   std::printf("training %s: PTN f_dim %u, %llu parameters, batch %u x %zu views, loss %s (%g/%g), %s silhouettes, on %s\n",
               run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
               tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(),
@@ -240,10 +235,11 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
                   o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
     progress.update(s - start_step, extra);
     const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
-    stopping = stopping || g_stop || out_of_time;
+    const bool signalled = stop_requested();
+    stopping = stopping || signalled || out_of_time;
     if (stopping && !in_flight.empty()) continue;  // the step in flight finishes first and is saved
     if (s % o.checkpoint_every == 0 || s == o.steps || stopping) save(s);
-    if (g_stop) {
+    if (signalled) {
       std::printf("\ninterrupted at step %llu; checkpoint written, continue with --resume %s\n",
                   static_cast<unsigned long long>(s), run_dir.string().c_str());
       status = 130;
