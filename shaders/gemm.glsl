@@ -19,13 +19,14 @@
 //
 // Three variants, chosen by specialization constant from the device's type and M:
 // - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
-//   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns, so
-//   B's loads and index math are uniform and every loaded A value feeds 8 FMAs.
+//   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns (16 with
+//   kGemmWide), so B's loads and index math are uniform and every loaded A value feeds
+//   8 FMAs (16).
 //   A is read 4 consecutive floats at a time where its layout allows (kGemmALayout).
 // - kGemmVariant 1, "tiled" (GPUs): 16x16 threads, 64x64 tiles staged through
 //   shared memory 16 k at a time, 4x4 outputs per thread.
-// - kGemmVariant 2, "columns" (CPU devices, M below the lanes variant's rows per
-//   workgroup, e.g. a convolution with 3 output channels): the lanes share 8 rows and
+// - kGemmVariant 2, "columns" (CPU devices, M below 32, e.g. a convolution with 3
+//   output channels): the lanes share 8 rows and
 //   each owns 8 columns, so A's loads are uniform and B's are the lane's own; the lanes
 //   variant would leave all but M of its 8 x lanes rows idle.
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <optional>
 #include <stdexcept>
 
@@ -222,9 +223,16 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
       run::load_parameters(ctx, model.parameters(), resumed, first > 0);
     else
       ctx.upload(model.parameters().all_values().view, model.parameters().initial_values(o.seed, nn::Parameters::Init::He));
+    const auto draw = [&] { return run::draw_pretrain_batch(rng, static_cast<std::uint32_t>(train_set.size()), walks[s], B); };
+    run::PretrainHostBatch host = run::fill_pretrain_batch(train_set, walks[s], draw());
     for (std::uint64_t t = first; t < steps[s]; ++t) {
-      const std::vector<run::PretrainSample> samples = run::draw_pretrain_batch(rng, static_cast<std::uint32_t>(train_set.size()), walks[s], B);
-      const run::PretrainHostBatch host = run::fill_pretrain_batch(train_set, walks[s], samples);
+      // The next batch is drawn here, in step order, and filled on a host thread while the
+      // device runs this step; a checkpoint of this step stores the generator as it was
+      // before that draw, which is where a resume from it draws again.
+      const std::uint64_t rng_after = rng.state();
+      std::future<run::PretrainHostBatch> next;
+      if (t + 1 < steps[s])
+        next = std::async(std::launch::async, [&, samples = draw()] { return run::fill_pretrain_batch(train_set, walks[s], samples); });
       const nn::PretrainLosses l = step.run(static_cast<std::uint32_t>(t + 1), host.view());
       const std::uint64_t g = offset + t + 1;
       if (!std::isfinite(l.total()) || !l.parameters_finite) {
@@ -252,7 +260,7 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
         ckpt::Checkpoint c = run::save_parameters(ctx, model.parameters(), true, o.f_dim);
         c.metadata[kOptionsKey] = o.to_json().dump();
         c.tensors["pretrain.step"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{g}, {1});
-        c.tensors["pretrain.rng"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{rng.state()}, {1});
+        c.tensors["pretrain.rng"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{rng_after}, {1});
         ckpt::write_checkpoint(ckpt::checkpoint_path(run_dir, g), c);
         write_curve(run_dir / "loss.png", log);
       }
@@ -261,6 +269,7 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
                     static_cast<unsigned long long>(g), run_dir.string().c_str());
         return 130;
       }
+      if (next.valid()) host = next.get();
     }
     values = ctx.download<float>(model.parameters().all_values().view);
     const std::vector<double> iou =
