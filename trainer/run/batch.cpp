@@ -1,8 +1,21 @@
 #include "trainer/run/batch.h"
 
+#include <stdexcept>
+
 #include "nn/ptn_model.h"
 
 namespace ptn::run {
+
+std::vector<Sample> draw_samples(data::Rng& rng, std::uint32_t records, std::span<const std::uint32_t> input_views,
+                                 std::uint32_t batch) {
+  if (records == 0 || input_views.empty()) throw std::invalid_argument("draw_samples: no objects or no views to draw from");
+  std::vector<Sample> out;
+  for (std::uint32_t i = 0; i < batch; ++i) {
+    const std::uint32_t record = rng.below(records);
+    out.push_back({record, input_views[rng.below(static_cast<std::uint32_t>(input_views.size()))]});
+  }
+  return out;
+}
 
 void fill_images(const data::Dataset& d, std::span<const Sample> batch, std::span<float> out) {
   const std::size_t per = 3 * nn::kImageSize * nn::kImageSize;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trainer/data/dataset/reader.h"
+#include "trainer/data/rng.h"
 
 namespace ptn::run {
 
@@ -15,6 +16,12 @@ struct Sample {
   std::uint32_t record = 0;
   std::uint32_t view = 0;
 };
+
+// `batch` objects drawn uniformly from `records`, each with an input view drawn from
+// `input_views`: the views a partial-view run (--views) may see, as inputs as well as
+// targets (the paper limits both in fine-tuning); evaluation takes every view.
+std::vector<Sample> draw_samples(data::Rng& rng, std::uint32_t records, std::span<const std::uint32_t> input_views,
+                                 std::uint32_t batch);
 
 // Input images [B, 3, 64, 64], scaled to [-1, 1] (x * 2 - 1, as the original).
 void fill_images(const data::Dataset& d, std::span<const Sample> batch, std::span<float> out);

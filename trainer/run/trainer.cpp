@@ -31,16 +31,6 @@ struct HostBatch {
   std::vector<float> images, masks, volumes;
 };
 
-HostBatch draw_batch(data::Rng& rng, const data::Dataset& d, std::uint32_t batch) {
-  HostBatch b;
-  const auto n = static_cast<std::uint32_t>(d.size()), views = d.info().view_count();
-  for (std::uint32_t i = 0; i < batch; ++i) {
-    const std::uint32_t record = rng.below(n), view = rng.below(views);
-    b.samples.push_back({record, view});
-  }
-  return b;
-}
-
 void fill_batch(const data::Dataset& d, HostBatch& b, const nn::TrainStep& step) {
   b.images.resize(step.images().numel());
   b.masks.resize(step.masks().numel());
@@ -187,7 +177,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   auto drains = [&](std::uint64_t t) {
     return t % o.checkpoint_every == 0 || t >= o.steps || (val_set && o.eval_every && t % o.eval_every == 0);
   };
-  HostBatch next = draw_batch(rng, train_set, o.batch);
+  const auto draw_batch = [&] {
+    return HostBatch{draw_samples(rng, static_cast<std::uint32_t>(train_set.size()), tc.views, o.batch), {}, {}, {}};
+  };
+  HostBatch next = draw_batch();
   fill_batch(train_set, next, step);
   std::future<void> filling;
   std::uint64_t submitted = start_step;
@@ -197,7 +190,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     step.submit(static_cast<std::uint32_t>(++submitted), {current.images, current.masks, current.volumes});
     in_flight.push_back({submitted, rng.state()});
     if (submitted < o.steps) {  // drawn and filled while the device works
-      next = draw_batch(rng, train_set, o.batch);
+      next = draw_batch();
       filling = std::async(std::launch::async, [&] { fill_batch(train_set, next, step); });
     }
   };
