@@ -26,6 +26,17 @@ std::string Progress::format_duration(double seconds) {
   return text;
 }
 
+void Progress::set_time_limit(double seconds) {
+  limit_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() + seconds;
+}
+
+double Progress::eta_seconds(std::uint64_t done, std::uint64_t total, double elapsed, double limit) {
+  const double by_rate = done > 0 && elapsed > 0 ? double(total - std::min(done, total)) * elapsed / double(done) : NAN;
+  if (std::isnan(limit)) return by_rate;
+  const double left = std::max(0.0, limit - elapsed);
+  return std::isnan(by_rate) ? left : std::min(by_rate, left);
+}
+
 void Progress::update(std::uint64_t done, const std::string& extra) {
   done_ = std::min(done, total_);
   const auto now = std::chrono::steady_clock::now();
@@ -60,8 +71,8 @@ void Progress::draw(bool final, const std::string& extra) {
   line += counts;
   if (final)
     line.append(", took ").append(format_duration(elapsed));
-  else if (rate > 0)
-    line.append(", ETA ").append(format_duration((total_ - done_) / rate));
+  else if (const double eta = eta_seconds(done_, total_, elapsed, limit_); !std::isnan(eta))
+    line.append(", ETA ").append(format_duration(eta));
   if (!extra.empty()) line.append(", ").append(extra);
   if (tty_) {
     std::fprintf(out_, "\r%s\033[K%s", line.c_str(), final ? "\n" : "");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -18,6 +19,12 @@ class Progress {
   void update(std::uint64_t done, const std::string& extra = {});
   // Draws the final line (rate over the whole run) and ends it.
   void finish(const std::string& extra = {});
+  // The task stops `seconds` from now at the latest (a time limit): the ETA is no later.
+  void set_time_limit(double seconds);
+
+  // Seconds left: at the rate so far, or until the time limit where that comes first;
+  // NaN before any progress and without a limit.
+  static double eta_seconds(std::uint64_t done, std::uint64_t total, double elapsed, double limit = NAN);
 
   // "1h02m", "3m07s", "12s".
   static std::string format_duration(double seconds);
@@ -30,6 +37,7 @@ class Progress {
   std::FILE* out_;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_draw_;
+  double limit_ = NAN;  // seconds after start_
   bool finished_ = false;
 };
 

@@ -164,6 +164,7 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   Progress progress("train", o.steps - start_step, "steps");
   const auto t0 = Clock::now();
   const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
+  if (o.minutes > 0) progress.set_time_limit(o.minutes * 60 - seconds_before);
   auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - t0).count(); };
 
   // Steps are pipelined: the next one is queued before the current one's losses are read,
