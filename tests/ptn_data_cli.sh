@@ -37,6 +37,19 @@ run shapenet --root "$dir/sn" --categories chair,table --test-share 0 $small --o
 "$bin" info "$dir/s" | grep -q "train.ptnd: 6 objects" || { echo "shapenet: wrong count"; "$bin" info "$dir/s"; exit 1; }
 "$bin" info "$dir/s" | grep -q "table *1" || { echo "shapenet: table missing"; exit 1; }
 
+# The paper's sets by name: procedural (wardrobe standing in for cabinet) and ShapeNet.
+run synth --categories paper-unseen --count 1 $small --test-share 0 --out "$dir/u"
+for c in bed bookshelf wardrobe motorbike train; do
+  "$bin" info "$dir/u" | grep -q "$c *1" || { echo "paper-unseen: no $c"; "$bin" info "$dir/u"; exit 1; }
+done
+for s in 02818832 02871439 02933112 03790512 04468005; do
+  mkdir -p "$dir/sn/$s/m1"; cp "$files/mesh_cube.obj" "$dir/sn/$s/m1/model.obj"
+done
+run shapenet --root "$dir/sn" --categories paper-unseen --test-share 0 $small --out "$dir/su"
+for c in bed bookshelf cabinet motorcycle train; do
+  "$bin" info "$dir/su" | grep -q "$c *1" || { echo "shapenet paper-unseen: no $c"; "$bin" info "$dir/su"; exit 1; }
+done
+
 # A folder of meshes with one that cannot be read: skipped with a warning.
 mkdir -p "$dir/m/mugs"
 cp "$files/mesh_cube.off" "$files/mesh_negative.obj" "$files/mesh_broken_index.off" "$dir/m/mugs/"

@@ -155,12 +155,34 @@ int run_meshes(const CommonOptions& o, const fs::path& in, const std::string& ca
   return write_dataset(o, by_split(models));
 }
 
+// The names in `list`, with the presets "paper13" and "paper-unseen" replaced by theirs.
+template <class Paper, class Unseen>
+std::vector<std::string> expand_presets(const std::vector<std::string>& list, const Paper& paper, const Unseen& unseen) {
+  std::vector<std::string> out;
+  for (const std::string& c : list) {
+    if (c == "paper13")
+      out.insert(out.end(), paper.begin(), paper.end());
+    else if (c == "paper-unseen")
+      out.insert(out.end(), unseen.begin(), unseen.end());
+    else
+      out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<std::string> synsets_of(const std::vector<ShapeNetCategory>& table) {
+  std::vector<std::string> out;
+  for (const ShapeNetCategory& c : table) out.push_back(c.synset);
+  return out;
+}
+
 int run_synth(const CommonOptions& o, std::vector<std::string> categories, std::uint32_t count,
               std::uint64_t seed) {
   if (categories.size() == 1 && categories[0] == "all") {
     categories.clear();
     for (std::string_view c : synth_categories()) categories.emplace_back(c);
   }
+  categories = expand_presets(categories, synth_paper_categories(), synth_unseen_categories());
   for (const std::string& c : categories)
     if (!is_synth_category(c)) synth_object(c, 0);  // throws, listing the known categories
   prepare_out(o);
@@ -249,7 +271,8 @@ int main(int argc, char** argv) {
   CLI::App* shapenet = app.add_subcommand("shapenet", "convert a ShapeNetCore directory (v1 or v2 layout)");
   shapenet->add_option("--root", root, "ShapeNetCore root (holds <synset>/<model>/...)")->required();
   shapenet->add_option("--synsets", synsets, "synset ids, e.g. 03001627")->delimiter(',');
-  shapenet->add_option("--categories", shapenet_categories, "category names, e.g. chair,table")->delimiter(',');
+  shapenet->add_option("--categories", shapenet_categories,
+                       "category names, e.g. chair,table; paper13 and paper-unseen for the paper's sets")->delimiter(',');
   shapenet->add_option("--split-file", split_file, "ShapeNet's official split (all.csv)");
   add_common(*shapenet, shapenet_o);
 
@@ -261,7 +284,9 @@ int main(int argc, char** argv) {
   add_common(*meshes, meshes_o);
 
   CLI::App* synth = app.add_subcommand("synth", "generate procedural shapes (no download needed)");
-  synth->add_option("--categories", synth_categories_list, "categories, or 'all'")->delimiter(',')->capture_default_str();
+  synth->add_option("--categories", synth_categories_list, "categories, 'all', or the paper's sets paper13 and paper-unseen")
+      ->delimiter(',')
+      ->capture_default_str();
   synth->add_option("--count", count, "objects per category")->check(CLI::Range(1u, 1000000u))->capture_default_str();
   synth->add_option("--seed", seed, "random seed: the same seed gives the same bytes")->capture_default_str();
   add_common(*synth, synth_o);
@@ -282,7 +307,9 @@ int main(int argc, char** argv) {
   return ptn::run_reporting_errors([&]() -> int {
     if (shapenet->parsed()) {
       std::vector<std::string> select = synsets;
-      select.insert(select.end(), shapenet_categories.begin(), shapenet_categories.end());
+      const std::vector<std::string> named =
+          expand_presets(shapenet_categories, synsets_of(paper_categories()), synsets_of(paper_unseen_categories()));
+      select.insert(select.end(), named.begin(), named.end());
       return run_shapenet(shapenet_o, root, select, split_file);
     }
     if (meshes->parsed()) return run_meshes(meshes_o, in, category, up, front);

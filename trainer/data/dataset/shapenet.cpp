@@ -193,6 +193,14 @@ const std::vector<ShapeNetCategory>& paper_categories() {
   return table;
 }
 
+const std::vector<ShapeNetCategory>& paper_unseen_categories() {
+  static const std::vector<ShapeNetCategory> table = {
+      {"02818832", "bed"},         {"02871439", "bookshelf"}, {"02933112", "cabinet,dresser"},
+      {"03790512", "motorcycle,bike"}, {"04468005", "train,railroad train"},
+  };
+  return table;
+}
+
 std::vector<ShapeNetCategory> read_taxonomy(const fs::path& path) {
   const std::string text = read_text(path);
   nlohmann::json doc;
@@ -225,8 +233,12 @@ ShapeNetScan scan_shapenet(const fs::path& root, const ShapeNetOptions& options)
   check_shares(options.split, rname);
   const fs::path taxonomy = root / "taxonomy.json";
   std::map<std::string, std::string> names;  // synset -> name; the first entry of a synset wins
-  for (const auto& c : is_file(taxonomy) ? read_taxonomy(taxonomy) : paper_categories())
-    names.emplace(c.synset, c.name);
+  if (is_file(taxonomy)) {
+    for (const auto& c : read_taxonomy(taxonomy)) names.emplace(c.synset, c.name);
+  } else {
+    for (const auto* table : {&paper_categories(), &paper_unseen_categories()})
+      for (const auto& c : *table) names.emplace(c.synset, c.name);
+  }
 
   std::vector<ShapeNetCategory> present;  // synset folders under the root
   for (const auto& e : sorted_entries(root)) {

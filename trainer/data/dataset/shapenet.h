@@ -43,6 +43,8 @@ struct ShapeNetCategory {
 
 // The paper's 13 ShapeNetCore categories (docs/dataset.md), by synset id.
 const std::vector<ShapeNetCategory>& paper_categories();
+// The paper's 5 out-of-category ones: bed, bookshelf, cabinet, motorbike, train.
+const std::vector<ShapeNetCategory>& paper_unseen_categories();
 
 // Parses ShapeNet's taxonomy.json: an array of {synsetId, name, children, numInstances}.
 std::vector<ShapeNetCategory> read_taxonomy(const std::filesystem::path& path);

@@ -39,6 +39,7 @@ constexpr auto kNames = names();
 std::span<const std::string_view> synth_categories() { return kNames; }
 
 std::span<const std::string_view> synth_paper_categories() { return std::span(kNames).first(kPaperCount); }
+std::span<const std::string_view> synth_unseen_categories() { return std::span(kNames).subspan(kPaperCount); }
 
 bool is_synth_category(std::string_view category) {
   for (const auto& f : kFamilies) {

@@ -15,6 +15,9 @@ namespace ptn::data {
 std::span<const std::string_view> synth_categories();
 // The first 13 of synth_categories(): the paper's multi-category set.
 std::span<const std::string_view> synth_paper_categories();
+// The last 5: the paper's out-of-category set (bed, bookshelf, cabinet, motorbike, train),
+// with wardrobe for cabinet, which the paper also counts among its 13 (docs/data.md).
+std::span<const std::string_view> synth_unseen_categories();
 // Whether `category` is one of synth_categories().
 bool is_synth_category(std::string_view category);
 
