@@ -1,6 +1,7 @@
 // ptn-eval: evaluates a checkpoint by the paper's protocol: every object of a split seen
 // from every one of its views, IoU per instance at 0.5, with the mean-shape and
-// nearest-neighbour baselines from the training split (docs/training.md).
+// nearest-neighbour baselines from the training split, of this dataset or of the one the
+// model was trained on (--baselines-from: out-of-category evaluation; docs/training.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,7 @@ using infer::InferError;
 namespace {
 
 struct EvalOptions {
-  fs::path checkpoint, data, out = "eval";
+  fs::path checkpoint, data, baselines_from, out = "eval";
   std::string split = "test";
   std::uint32_t limit = 0, batch = 24, nn_samples = 2000;
   rt::ContextOptions context;
@@ -60,7 +61,8 @@ void train_volume(const data::Dataset& train, const run::Sample& s, std::vector<
 int run_eval(const EvalOptions& o) {
   const ckpt::Checkpoint checkpoint = infer::read_model_checkpoint(o.checkpoint);
   const data::Dataset test = open_split(o.data, o.split);
-  const data::Dataset train = open_split(o.data, "train");
+  const fs::path baselines_dir = o.baselines_from.empty() ? o.data : o.baselines_from;
+  const data::Dataset train = open_split(baselines_dir, "train");
   const std::uint32_t views = test.info().view_count();
   const std::size_t objects = o.limit > 0 ? std::min<std::size_t>(o.limit, test.size()) : test.size();
   std::vector<run::Sample> inputs;
@@ -79,7 +81,7 @@ int run_eval(const EvalOptions& o) {
   infer::Predictor predictor(context, checkpoint, o.checkpoint.string(), o.batch);
   infer::IdentityEncoder encoder(context, predictor.model());
 
-  // Baselines from the training split.
+  // Baselines from the training split (of --baselines-from where given).
   const std::vector<float> mean = infer::mean_shape(train);
   const std::vector<run::Sample> candidates = infer::training_subsample(train, o.nn_samples);
   std::vector<float> candidate_images = infer::sample_images(train, candidates);
@@ -135,6 +137,7 @@ int run_eval(const EvalOptions& o) {
   infer::EvalInfo info;
   info.checkpoint = o.checkpoint.string();
   info.dataset = o.data.string();
+  info.baselines_from = baselines_dir.string();
   info.split = o.split;
   info.f_dim = predictor.model().config().f_dim;
   info.objects = objects;
@@ -154,6 +157,9 @@ int main(int argc, char** argv) {
   EvalOptions o;
   app.add_option("--checkpoint", o.checkpoint, "model checkpoint (.safetensors)")->required();
   app.add_option("--data", o.data, "dataset directory (ptn-data); baselines come from its train split")->required();
+  app.add_option("--baselines-from", o.baselines_from,
+                 "dataset directory whose train split the baselines come from instead (out-of-category evaluation: "
+                 "the one the model was trained on); --data then needs no train split");
   app.add_option("--split", o.split, "split to evaluate")->check(CLI::IsMember({"test", "val", "train"}))
       ->capture_default_str();
   app.add_option("--out", o.out, "directory for eval.json, iou_per_view.csv and iou_per_view.png")

@@ -25,6 +25,14 @@ done
 [ "$(wc -l <"$tmp/eval/iou_per_view.csv")" -eq 5 ] || { echo "CSV is not 4 views"; exit 1; }
 grep -q '"azimuth": 270.0' "$tmp/eval/eval.json" || { echo "eval.json lacks view 3"; exit 1; }
 
+# Out of category: a dataset with only a test split, the baselines from the training dataset.
+"$data" synth --categories bed --count 2 --views 4 --azimuth-step 90 --test-share 1 --out "$tmp/beds" >/dev/null
+"$eval" --checkpoint "$tmp/model.safetensors" --data "$tmp/beds" --baselines-from "$tmp/data" --out "$tmp/eval-beds" \
+  >"$tmp/eval-beds.txt" || { echo "ptn-eval --baselines-from failed"; exit 1; }
+grep -q "bed" "$tmp/eval-beds.txt" && grep -q "\"baselines_from\": \"$tmp/data\"" "$tmp/eval-beds/eval.json" ||
+  { echo "ptn-eval --baselines-from: wrong report"; cat "$tmp/eval-beds.txt"; exit 1; }
+"$expect" "train.ptnd: no such split" "$eval" --checkpoint "$tmp/model.safetensors" --data "$tmp/beds" --out "$tmp/e"
+
 # ptn-predict from a PNG of another size, and from a dataset view.
 "$predict" --checkpoint "$tmp/model.safetensors" --image "$tmp/eval/iou_per_view.png" --out "$tmp/p1" >/dev/null
 "$predict" --checkpoint "$tmp/model.safetensors" --data "$tmp/data" --object 1 --view 2 --out "$tmp/p2" >/dev/null

@@ -100,6 +100,7 @@ std::string eval_json(const IouTally& tally, const std::vector<nn::View>& views,
   nlohmann::ordered_json j;
   j["checkpoint"] = info.checkpoint;
   j["dataset"] = info.dataset;
+  j["baselines_from"] = info.baselines_from;
   j["split"] = info.split;
   j["f_dim"] = info.f_dim;
   j["objects"] = info.objects;
