@@ -1,10 +1,12 @@
-// ptn-eval: evaluates a checkpoint by the paper's protocol: every object of a split seen
+// ptn-eval: evaluates one checkpoint, or several side by side, by the paper's protocol: every object of a split seen
 // from every one of its views, IoU per instance at 0.5, with the mean-shape and
 // nearest-neighbour baselines from the training split, of this dataset or of the one the
 // model was trained on (--baselines-from: out-of-category evaluation; docs/training.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,7 +33,9 @@ using infer::InferError;
 namespace {
 
 struct EvalOptions {
-  fs::path checkpoint, data, baselines_from, out = "eval";
+  std::vector<fs::path> checkpoints;
+  std::vector<std::string> names;  // one a checkpoint, or none: "model", or "model1", "model2", ...
+  fs::path data, baselines_from, out = "eval";
   std::string split = "test";
   std::uint32_t limit = 0, batch = 24, nn_samples = 2000;
   rt::ContextOptions context;
@@ -58,8 +62,24 @@ void train_volume(const data::Dataset& train, const run::Sample& s, std::vector<
   data::unpack_volume(train.record(s.record), std::span<float>(out));
 }
 
+// The methods' names for the checkpoints: --name, else "model" (one) or "model1", "model2", ...
+std::vector<std::string> model_names(const EvalOptions& o) {
+  const std::size_t n = o.checkpoints.size();
+  if (!o.names.empty() && o.names.size() != n)
+    throw InferError(std::to_string(o.names.size()) + " --name for " + std::to_string(n) + " --checkpoint");
+  std::vector<std::string> names = o.names;
+  for (std::size_t i = 0; names.size() < n; ++i) names.push_back(n == 1 ? "model" : "model" + std::to_string(i + 1));
+  std::set<std::string> seen{"mean_shape", "nn", "nn_identity"};
+  for (const std::string& name : names)
+    if (name.empty() || name.find_first_of(",\"\n") != std::string::npos || !seen.insert(name).second)
+      throw InferError("--name \"" + name + "\": empty, repeated, a baseline's name or not a CSV column");
+  return names;
+}
+
 int run_eval(const EvalOptions& o) {
-  const ckpt::Checkpoint checkpoint = infer::read_model_checkpoint(o.checkpoint);
+  const std::vector<std::string> names = model_names(o);
+  std::vector<ckpt::Checkpoint> checkpoints;
+  for (const fs::path& p : o.checkpoints) checkpoints.push_back(infer::read_model_checkpoint(p));
   const data::Dataset test = open_split(o.data, o.split);
   const fs::path baselines_dir = o.baselines_from.empty() ? o.data : o.baselines_from;
   const data::Dataset train = open_split(baselines_dir, "train");
@@ -74,12 +94,15 @@ int run_eval(const EvalOptions& o) {
   if (ec || !fs::is_directory(o.out, ec))
     throw InferError(o.out.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
   const fs::path json_path = o.out / "eval.json", csv_path = o.out / "iou_per_view.csv",
-                 png_path = o.out / "iou_per_view.png";
-  infer::check_writable({json_path, csv_path, png_path});
+                 png_path = o.out / "iou_per_view.png", md_path = o.out / "eval.md";
+  infer::check_writable({json_path, csv_path, png_path, md_path});
 
   rt::Context context(o.context);
-  infer::Predictor predictor(context, checkpoint, o.checkpoint.string(), o.batch);
-  infer::IdentityEncoder encoder(context, predictor.model());
+  std::vector<std::unique_ptr<infer::Predictor>> predictors;
+  for (std::size_t i = 0; i < checkpoints.size(); ++i)
+    predictors.push_back(std::make_unique<infer::Predictor>(context, checkpoints[i], o.checkpoints[i].string(), o.batch));
+  const std::size_t P = predictors.size();  // the baselines' methods follow the models'
+  infer::IdentityEncoder encoder(context, predictors[0]->model());
 
   // Baselines from the training split (of --baselines-from where given).
   const std::vector<float> mean = infer::mean_shape(train);
@@ -89,16 +112,20 @@ int run_eval(const EvalOptions& o) {
   const infer::NearestIndex by_pixels(std::move(candidate_images), infer::kImageFloats);
 
   const std::string n_cand = std::to_string(candidates.size());
-  infer::IouTally tally(
-      {{"model", "the checkpoint's model (f_dim " + std::to_string(predictor.model().config().f_dim) + ")"},
-       {"mean_shape", "voxel-wise mean of the " + std::to_string(train.size()) +
-                          " training volumes, thresholded at 0.5, for every input"},
-       {"nn", "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, among " +
-                  n_cand + " training pairs (the paper used VGG fc6 features, which cannot be downloaded here)"},
-       {"nn_identity", "volume of the training (object, view) nearest by the model's " +
-                           std::to_string(encoder.dim()) + "-value identity code (encoder.identity), among the same " +
-                           n_cand + " pairs"}},
-      views, test.info().categories);
+  std::vector<infer::Method> methods;
+  for (std::size_t i = 0; i < P; ++i)
+    methods.push_back({names[i], o.checkpoints[i].string() + " (f_dim " +
+                                     std::to_string(predictors[i]->model().config().f_dim) + ")"});
+  methods.push_back({"mean_shape", "voxel-wise mean of the " + std::to_string(train.size()) +
+                                       " training volumes, thresholded at 0.5, for every input"});
+  methods.push_back({"nn", "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, "
+                           "among " + n_cand + " training pairs (the paper used VGG fc6 features, which cannot be "
+                           "downloaded here)"});
+  methods.push_back({"nn_identity", "volume of the training (object, view) nearest by " +
+                                        std::string(P == 1 ? "the model's " : names[0] + "'s ") +
+                                        std::to_string(encoder.dim()) + "-value identity code (encoder.identity), "
+                                        "among the same " + n_cand + " pairs"});
+  infer::IouTally tally(methods, views, test.info().categories);
 
   Progress progress("eval " + o.split, inputs.size(), "inputs");
   std::vector<float> neighbour(infer::kVolumeFloats);
@@ -107,22 +134,24 @@ int run_eval(const EvalOptions& o) {
         std::span(inputs).subspan(first, std::min<std::size_t>(o.batch, inputs.size() - first));
     const std::vector<float> images = infer::sample_images(test, chunk);
     const std::vector<float> truth = infer::sample_volumes(test, chunk);
-    const std::vector<float> predicted = predictor.predict(images);
+    std::vector<std::vector<float>> predicted;
+    for (const auto& p : predictors) predicted.push_back(p->predict(images));
     const std::vector<std::size_t> nn_pixels = by_pixels.nearest(images);
     const std::vector<std::size_t> nn_codes = by_codes.nearest(encoder.encode(images));
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       const std::span<const float> t = std::span(truth).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats);
       const std::uint32_t view = chunk[i].view, category = test.record(chunk[i].record).category;
-      tally.add(0, view, category,
-                infer::voxel_iou(std::span(predicted).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats), t));
-      tally.add(1, view, category, infer::voxel_iou(mean, t));
+      for (std::size_t m = 0; m < P; ++m)
+        tally.add(m, view, category,
+                  infer::voxel_iou(std::span(predicted[m]).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats), t));
+      tally.add(P, view, category, infer::voxel_iou(mean, t));
       train_volume(train, candidates[nn_pixels[i]], neighbour);
-      tally.add(2, view, category, infer::voxel_iou(neighbour, t));
+      tally.add(P + 1, view, category, infer::voxel_iou(neighbour, t));
       train_volume(train, candidates[nn_codes[i]], neighbour);
-      tally.add(3, view, category, infer::voxel_iou(neighbour, t));
+      tally.add(P + 2, view, category, infer::voxel_iou(neighbour, t));
     }
     char extra[64];
-    std::snprintf(extra, sizeof extra, "model IoU %.4f", tally.mean(0));
+    std::snprintf(extra, sizeof extra, "%s IoU %.4f", names[0].c_str(), tally.mean(0));
     progress.update(first + chunk.size(), extra);
   }
   progress.finish();
@@ -135,18 +164,20 @@ int run_eval(const EvalOptions& o) {
 
   const std::vector<nn::View>& view_angles = test.info().views;
   infer::EvalInfo info;
-  info.checkpoint = o.checkpoint.string();
+  info.checkpoint = o.checkpoints[0].string();
+  for (const fs::path& p : o.checkpoints) info.checkpoints.push_back(p.string());
   info.dataset = o.data.string();
   info.baselines_from = baselines_dir.string();
   info.split = o.split;
-  info.f_dim = predictor.model().config().f_dim;
+  info.f_dim = predictors[0]->model().config().f_dim;
   info.objects = objects;
   info.inputs = inputs.size();
   info.nn_candidates = candidates.size();
   infer::write_text(csv_path, infer::view_csv(tally, view_angles));
   data::write_png(png_path, infer::view_plot(tally, view_angles));
   infer::write_text(json_path, infer::eval_json(tally, view_angles, info));
-  std::printf("wrote %s, iou_per_view.csv and iou_per_view.png\n", json_path.string().c_str());
+  infer::write_text(md_path, infer::iou_markdown(tally));
+  std::printf("wrote %s, eval.md, iou_per_view.csv and iou_per_view.png\n", json_path.string().c_str());
   return 0;
 }
 
@@ -155,14 +186,16 @@ int run_eval(const EvalOptions& o) {
 int main(int argc, char** argv) {
   CLI::App app("ptn-eval: IoU of a trained PTN model on a dataset split, with the paper's baselines");
   EvalOptions o;
-  app.add_option("--checkpoint", o.checkpoint, "model checkpoint (.safetensors)")->required();
+  app.add_option("--checkpoint", o.checkpoints, "model checkpoint (.safetensors); repeat it to compare several")
+      ->required();
+  app.add_option("--name", o.names, "a name per --checkpoint for the tables, in the same order");
   app.add_option("--data", o.data, "dataset directory (ptn-data); baselines come from its train split")->required();
   app.add_option("--baselines-from", o.baselines_from,
                  "dataset directory whose train split the baselines come from instead (out-of-category evaluation: "
                  "the one the model was trained on); --data then needs no train split");
   app.add_option("--split", o.split, "split to evaluate")->check(CLI::IsMember({"test", "val", "train"}))
       ->capture_default_str();
-  app.add_option("--out", o.out, "directory for eval.json, iou_per_view.csv and iou_per_view.png")
+  app.add_option("--out", o.out, "directory for eval.json, eval.md, iou_per_view.csv and iou_per_view.png")
       ->capture_default_str();
   app.add_option("--limit", o.limit, "evaluate only the first N objects (0: all)")->capture_default_str();
   app.add_option("--batch", o.batch, "inputs per model replay")->check(CLI::Range(1u, 256u))->capture_default_str();

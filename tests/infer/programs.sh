@@ -25,6 +25,18 @@ done
 [ "$(wc -l <"$tmp/eval/iou_per_view.csv")" -eq 5 ] || { echo "CSV is not 4 views"; exit 1; }
 grep -q '"azimuth": 270.0' "$tmp/eval/eval.json" || { echo "eval.json lacks view 3"; exit 1; }
 
+# Two checkpoints side by side, named: one table, one CSV column and one JSON entry each.
+"$make" "$tmp/model2.safetensors" 4
+"$eval" --checkpoint "$tmp/model.safetensors" --checkpoint "$tmp/model2.safetensors" --name small --name wider \
+  --data "$tmp/data" --out "$tmp/eval2" >"$tmp/eval2.txt" || { echo "ptn-eval with two checkpoints failed"; exit 1; }
+[ "$(head -1 "$tmp/eval2/iou_per_view.csv")" = "view,azimuth,small,wider,mean_shape,nn,nn_identity" ] || {
+  echo "two checkpoints: bad CSV header"; cat "$tmp/eval2/iou_per_view.csv"; exit 1; }
+grep -q "^| wider | " "$tmp/eval2/eval.md" && grep -q '"wider": {' "$tmp/eval2/eval.json" && grep -q "f_dim 4" "$tmp/eval2.txt" ||
+  { echo "two checkpoints: wrong report"; cat "$tmp/eval2/eval.md" "$tmp/eval2.txt"; exit 1; }
+"$expect" "1 --name for 2 --checkpoint" "$eval" --checkpoint "$tmp/model.safetensors" --checkpoint "$tmp/model2.safetensors" \
+  --name a --data "$tmp/data" --out "$tmp/e"
+"$expect" "repeated, a baseline's name" "$eval" --checkpoint "$tmp/model.safetensors" --name nn --data "$tmp/data" --out "$tmp/e"
+
 # Out of category: a dataset with only a test split, the baselines from the training dataset.
 "$data" synth --categories bed --count 2 --views 4 --azimuth-step 90 --test-share 1 --out "$tmp/beds" >/dev/null
 "$eval" --checkpoint "$tmp/model.safetensors" --data "$tmp/beds" --baselines-from "$tmp/data" --out "$tmp/eval-beds" \

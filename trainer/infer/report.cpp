@@ -27,12 +27,18 @@ std::string pad(std::string s, std::size_t width) {
 // JSON null for NaN (no instances), the value otherwise.
 nlohmann::json number(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
+// The categories with instances, in table order.
+std::vector<std::uint32_t> present_categories(const IouTally& tally) {
+  std::vector<std::uint32_t> cats;
+  for (std::uint32_t c = 0; c < tally.categories().size(); ++c)
+    if (!tally.methods().empty() && tally.category_count(0, c) > 0) cats.push_back(c);
+  return cats;
+}
+
 }  // namespace
 
 std::string iou_table(const IouTally& tally) {
-  std::vector<std::uint32_t> cats;  // categories with instances, in table order
-  for (std::uint32_t c = 0; c < tally.categories().size(); ++c)
-    if (!tally.methods().empty() && tally.category_count(0, c) > 0) cats.push_back(c);
+  const std::vector<std::uint32_t> cats = present_categories(tally);
   std::size_t name_width = 6;
   for (const Method& m : tally.methods()) name_width = std::max(name_width, m.name.size());
   std::vector<std::size_t> widths;
@@ -54,6 +60,32 @@ std::string iou_table(const IouTally& tally) {
   for (std::size_t i = 0; i < cats.size(); ++i)
     counts += "  " + pad(std::to_string(tally.category_count(0, cats[i])), widths[i]);
   return out + counts + "\n";
+}
+
+std::string iou_markdown(const IouTally& tally) {
+  const std::vector<std::uint32_t> cats = present_categories(tally);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chains of operator+.
+  const auto cell = [](std::string& line, const std::string& text) { line.append(" ").append(text).append(" |"); };
+  std::string out = "| method | mean IoU |", rule = "|---|---:|";
+  for (std::uint32_t c : cats) {
+    cell(out, tally.categories()[c]);
+    rule.append("---:|");
+  }
+  out.append("\n").append(rule).append("\n");
+  for (std::size_t m = 0; m < tally.methods().size(); ++m) {
+    out.append("|");
+    cell(out, tally.methods()[m].name);
+    cell(out, fixed(tally.mean(m), 4));
+    for (std::uint32_t c : cats) cell(out, fixed(tally.category_mean(m, c), 4));
+    out.append("\n");
+  }
+  out.append("|");
+  cell(out, "instances");
+  cell(out, std::to_string(tally.methods().empty() ? 0 : tally.count(0)));
+  for (std::uint32_t c : cats) cell(out, std::to_string(tally.category_count(0, c)));
+  out.append("\n\n");
+  for (const Method& m : tally.methods()) out.append("- `").append(m.name).append("`: ").append(m.description).append("\n");
+  return out;
 }
 
 std::string view_csv(const IouTally& tally, const std::vector<nn::View>& views) {
@@ -99,6 +131,7 @@ data::Image view_plot(const IouTally& tally, const std::vector<nn::View>& views)
 std::string eval_json(const IouTally& tally, const std::vector<nn::View>& views, const EvalInfo& info) {
   nlohmann::ordered_json j;
   j["checkpoint"] = info.checkpoint;
+  j["checkpoints"] = info.checkpoints;
   j["dataset"] = info.dataset;
   j["baselines_from"] = info.baselines_from;
   j["split"] = info.split;

@@ -16,6 +16,7 @@ namespace ptn::infer {
 // What the numbers were measured on, for the JSON file.
 struct EvalInfo {
   std::string checkpoint, dataset, split;
+  std::vector<std::string> checkpoints;  // every model evaluated (checkpoint: the first)
   std::string baselines_from;  // the dataset whose train split the baselines come from
   std::uint32_t f_dim = 0;
   std::uint64_t objects = 0, inputs = 0;  // objects of the split evaluated, x their views
@@ -25,6 +26,8 @@ struct EvalInfo {
 
 // Mean IoU per method (rows): overall and per category (columns), with instance counts.
 std::string iou_table(const IouTally& tally);
+// The same as a markdown table, with each method's description below it.
+std::string iou_markdown(const IouTally& tally);
 
 // CSV "view,azimuth,<method>,...": one row per input view, mean IoU of each method.
 std::string view_csv(const IouTally& tally, const std::vector<nn::View>& views);
