@@ -1,6 +1,7 @@
-// One Adam step over the paper model's parameters (ptn-reference section 2, weights
-// and biases): encoder 19,906,688 (conv1-3, fc1, fc2, identity and viewpoint heads)
-// + voxel decoder 18,573,409 (fc, deconv1-3) = 38,480,097, in one flat buffer.
+// One Adam step over the PTN model's parameters (docs/training.md, weights and biases):
+// encoder 19,381,888 (conv1-3, fc1, fc2, identity head) + voxel decoder 18,573,409 (fc,
+// deconv1-3) = 37,955,297, in one flat buffer. (Until 2026-12-22 it also counted the
+// pre-training model's viewpoint head, 524,800 more: 38,480,097.)
 #include "bench_util.h"
 #include "nn/adam.h"
 
@@ -9,10 +10,10 @@ namespace {
 constexpr std::uint64_t layer(std::uint64_t fan_in, std::uint64_t out) { return fan_in * out + out; }
 
 constexpr std::uint64_t kEncoder = layer(5 * 5 * 3, 64) + layer(5 * 5 * 64, 128) + layer(5 * 5 * 128, 256) +
-                                   layer(16384, 1024) + layer(1024, 1024) + 2 * layer(1024, 512);
+                                   layer(16384, 1024) + layer(1024, 1024) + layer(1024, 512);
 constexpr std::uint64_t kDecoder =
     layer(512, 3 * 3 * 3 * 512) + layer(4 * 4 * 4 * 512, 256) + layer(5 * 5 * 5 * 256, 96) + layer(6 * 6 * 6 * 96, 1);
-static_assert(kEncoder == 19906688 && kDecoder == 18573409);
+static_assert(kEncoder == 19381888 && kDecoder == 18573409);
 
 void BM_adam(benchmark::State& state) {
   using namespace ptn;
