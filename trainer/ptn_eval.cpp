@@ -1,7 +1,8 @@
-// ptn-eval: evaluates one checkpoint, or several side by side, by the paper's protocol: every object of a split seen
-// from every one of its views, IoU per instance at 0.5, with the mean-shape and
-// nearest-neighbour baselines from the training split, of this dataset or of the one the
-// model was trained on (--baselines-from: out-of-category evaluation; docs/training.md).
+// ptn-eval: evaluates one checkpoint, or several side by side, by the paper's protocol:
+// every object of a split seen from every one of its views, IoU per instance at 0.5, with
+// the mean-shape and nearest-neighbour baselines from the training split, of this dataset
+// or of the one the model was trained on (--baselines-from: out of category;
+// docs/training.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
