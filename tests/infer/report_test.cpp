@@ -46,9 +46,16 @@ TEST(Report, CsvTableAndJson) {
   EXPECT_NE(table.find("chair"), std::string::npos) << table;
   EXPECT_NE(table.find("0.5833"), std::string::npos) << table;  // the model's mean
   EXPECT_EQ(table.find("lamp"), std::string::npos) << table;    // no instances, no column
+  const std::string md = iou_markdown(t);
+  EXPECT_NE(md.find("| method | mean IoU | chair |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| model | 0.5833 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `nn`: n"), std::string::npos) << md;
 
-  const nlohmann::json j = nlohmann::json::parse(eval_json(t, kViews, EvalInfo{"c", "d", "test", 2, 2, 3, 6, 0.5f}));
+  const nlohmann::json j =
+      nlohmann::json::parse(eval_json(t, kViews, EvalInfo{"c", "d", "test", 2, 2, 3, 6, 0.5f, {"c"}, "e"}));
   EXPECT_EQ(j["inputs"], 3);
+  EXPECT_EQ(j["checkpoints"], nlohmann::json::array({"c"}));
+  EXPECT_EQ(j["baselines_from"], "e");
   EXPECT_DOUBLE_EQ(j["methods"]["model"]["mean_iou"].get<double>(), 1.75 / 3);
   EXPECT_DOUBLE_EQ(j["methods"]["nn"]["per_category"]["chair"]["mean_iou"].get<double>(), 0.25);
   EXPECT_FALSE(j["methods"]["nn"]["per_category"].contains("lamp"));

@@ -16,12 +16,12 @@ namespace ptn::infer {
 // What the numbers were measured on, for the JSON file.
 struct EvalInfo {
   std::string checkpoint, dataset, split;
-  std::vector<std::string> checkpoints;  // every model evaluated (checkpoint: the first)
-  std::string baselines_from;  // the dataset whose train split the baselines come from
   std::uint32_t f_dim = 0;
   std::uint64_t objects = 0, inputs = 0;  // objects of the split evaluated, x their views
   std::uint64_t nn_candidates = 0;        // training (object, view) pairs the neighbours come from
   float threshold = 0.5f;
+  std::vector<std::string> checkpoints;  // every model evaluated (checkpoint: the first)
+  std::string baselines_from;            // the dataset whose train split the baselines come from
 };
 
 // Mean IoU per method (rows): overall and per category (columns), with instance counts.
