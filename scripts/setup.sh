@@ -9,7 +9,8 @@ scripts/install-packages.sh \
   libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers \
   glslang-tools spirv-tools \
   libeigen3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev \
-  libstb-dev nlohmann-json3-dev libtinyobjloader-dev
+  libstb-dev nlohmann-json3-dev libtinyobjloader-dev \
+  python3
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPTN_WERROR=ON
 cmake --build build -j"$(nproc)"

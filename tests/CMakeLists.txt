@@ -108,3 +108,7 @@ set_tests_properties(kill_resume PROPERTIES TIMEOUT 400 COST 91)
 add_test(NAME kill_resume_pretrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-pretrain> $<TARGET_FILE:ptn_check_run>)
 set_tests_properties(kill_resume_pretrain PROPERTIES TIMEOUT 400 COST 90)
+
+# The experiment scripts (docs/results.md) at size tiny, through this build's programs.
+add_test(NAME experiments_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments_tiny.sh $<TARGET_FILE_DIR:ptn-train>)
+set_tests_properties(experiments_tiny PROPERTIES TIMEOUT 900 COST 100)

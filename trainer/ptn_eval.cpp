@@ -4,6 +4,7 @@
 // or of the one the model was trained on (--baselines-from: out of category;
 // docs/training.md).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "trainer/data/render/image_io.h"
 #include "trainer/infer/baselines.h"
 #include "trainer/infer/error.h"
+#include "trainer/infer/figure.h"
 #include "trainer/infer/identity.h"
 #include "trainer/infer/iou.h"
 #include "trainer/infer/nearest.h"
@@ -38,7 +40,7 @@ struct EvalOptions {
   std::vector<std::string> names;  // one a checkpoint, or none: "model", or "model1", "model2", ...
   fs::path data, baselines_from, out = "eval";
   std::string split = "test";
-  std::uint32_t limit = 0, batch = 24, nn_samples = 2000;
+  std::uint32_t limit = 0, batch = 24, nn_samples = 2000, figure = 0;
   rt::ContextOptions context;
 };
 
@@ -77,6 +79,28 @@ std::vector<std::string> model_names(const EvalOptions& o) {
   return names;
 }
 
+// The view each object of the figure is seen from (azimuth 60 in the 24-view datasets):
+// neither of the figure's render views.
+constexpr std::uint32_t kFigureView = 4;
+
+// The paper's Figure 2: `count` objects spread evenly over the evaluated `records`, each
+// seen from kFigureView, beside its true volume and each model's prediction.
+data::Image qualitative_figure(const data::Dataset& test, const std::vector<std::uint32_t>& records, std::size_t count,
+                               const std::vector<std::unique_ptr<infer::Predictor>>& predictors,
+                               const std::vector<std::string>& names) {
+  count = std::min(count, records.size());
+  const std::uint32_t view = std::min(kFigureView, test.info().view_count() - 1);
+  std::vector<infer::FigureRow> rows;
+  for (std::size_t i = 0; i < count; ++i) {
+    const run::Sample s{records[i * records.size() / count], view};
+    infer::FigureRow row{infer::stored_image(test, s), infer::sample_volumes(test, {&s, 1}), {}};
+    const std::vector<float> image = infer::sample_images(test, {&s, 1});
+    for (const auto& p : predictors) row.predictions.push_back(p->predict(image));
+    rows.push_back(std::move(row));
+  }
+  return infer::comparison_figure(rows, names);
+}
+
 int run_eval(const EvalOptions& o) {
   const std::vector<std::string> names = model_names(o);
   std::vector<ckpt::Checkpoint> checkpoints;
@@ -85,9 +109,12 @@ int run_eval(const EvalOptions& o) {
   const fs::path baselines_dir = o.baselines_from.empty() ? o.data : o.baselines_from;
   const data::Dataset train = open_split(baselines_dir, "train");
   const std::uint32_t views = test.info().view_count();
+  // --limit N: N objects spread evenly over the split (whose records are grouped by category).
   const std::size_t objects = o.limit > 0 ? std::min<std::size_t>(o.limit, test.size()) : test.size();
+  std::vector<std::uint32_t> records;
+  for (std::size_t i = 0; i < objects; ++i) records.push_back(static_cast<std::uint32_t>(i * test.size() / objects));
   std::vector<run::Sample> inputs;
-  for (std::uint32_t r = 0; r < objects; ++r)
+  for (const std::uint32_t r : records)
     for (std::uint32_t v = 0; v < views; ++v) inputs.push_back({r, v});
 
   std::error_code ec;
@@ -95,8 +122,11 @@ int run_eval(const EvalOptions& o) {
   if (ec || !fs::is_directory(o.out, ec))
     throw InferError(o.out.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
   const fs::path json_path = o.out / "eval.json", csv_path = o.out / "iou_per_view.csv",
-                 png_path = o.out / "iou_per_view.png", md_path = o.out / "eval.md";
-  infer::check_writable({json_path, csv_path, png_path, md_path});
+                 png_path = o.out / "iou_per_view.png", md_path = o.out / "eval.md",
+                 figure_path = o.out / "qualitative.png";
+  std::vector<fs::path> outputs{json_path, csv_path, png_path, md_path};
+  if (o.figure > 0) outputs.push_back(figure_path);
+  infer::check_writable(outputs);
 
   rt::Context context(o.context);
   std::vector<std::unique_ptr<infer::Predictor>> predictors;
@@ -178,7 +208,9 @@ int run_eval(const EvalOptions& o) {
   data::write_png(png_path, infer::view_plot(tally, view_angles));
   infer::write_text(json_path, infer::eval_json(tally, view_angles, info));
   infer::write_text(md_path, infer::iou_markdown(tally));
-  std::printf("wrote %s, eval.md, iou_per_view.csv and iou_per_view.png\n", json_path.string().c_str());
+  if (o.figure > 0) data::write_png(figure_path, qualitative_figure(test, records, o.figure, predictors, names));
+  std::printf("wrote %s, eval.md, iou_per_view.csv, iou_per_view.png%s\n", json_path.string().c_str(),
+              o.figure > 0 ? " and qualitative.png" : "");
   return 0;
 }
 
@@ -196,9 +228,13 @@ int main(int argc, char** argv) {
                  "the one the model was trained on); --data then needs no train split");
   app.add_option("--split", o.split, "split to evaluate")->check(CLI::IsMember({"test", "val", "train"}))
       ->capture_default_str();
-  app.add_option("--out", o.out, "directory for eval.json, eval.md, iou_per_view.csv and iou_per_view.png")
+  app.add_option("--out", o.out, "directory for eval.json, eval.md, iou_per_view.csv, iou_per_view.png (and qualitative.png)")
       ->capture_default_str();
-  app.add_option("--limit", o.limit, "evaluate only the first N objects (0: all)")->capture_default_str();
+  app.add_option("--limit", o.limit, "evaluate N objects spread evenly over the split (0: all)")->capture_default_str();
+  app.add_option("--figure", o.figure,
+                 "objects in qualitative.png (the paper's Figure 2): each seen from view 4, beside renders of its "
+                 "volume and of each model's prediction (0: no figure)")
+      ->check(CLI::Range(0u, 64u))->capture_default_str();
   app.add_option("--batch", o.batch, "inputs per model replay")->check(CLI::Range(1u, 256u))->capture_default_str();
   app.add_option("--nn-samples", o.nn_samples, "training (object, view) pairs searched by the nearest neighbours")
       ->check(CLI::Range(1u, 100000u))->capture_default_str();

@@ -15,6 +15,7 @@
 #include "trainer/export/binvox.h"
 #include "trainer/export/marching.h"
 #include "trainer/export/npy.h"
+#include "trainer/infer/baselines.h"
 #include "trainer/infer/error.h"
 #include "trainer/infer/figure.h"
 #include "trainer/infer/input.h"
@@ -54,11 +55,7 @@ data::Image dataset_image(const PredictOptions& o) {
   if (o.view >= d.info().view_count())
     throw InferError(path.string() + ": --view " + std::to_string(o.view) + " out of range (" +
                      std::to_string(d.info().view_count()) + " views)");
-  const data::RecordView r = d.record(o.object);
-  data::Image image(r.image_width, r.image_height, r.image_channels);
-  const std::span<const std::uint8_t> bytes = r.image(o.view);
-  std::copy(bytes.begin(), bytes.end(), image.pixels.begin());
-  return image;
+  return infer::stored_image(d, {o.object, o.view});
 }
 
 fs::path with_suffix(const fs::path& prefix, const char* suffix) { return fs::path(prefix.string() + suffix); }

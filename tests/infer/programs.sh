@@ -45,6 +45,15 @@ grep -q "bed" "$tmp/eval-beds.txt" && grep -q "\"baselines_from\": \"$tmp/data\"
   { echo "ptn-eval --baselines-from: wrong report"; cat "$tmp/eval-beds.txt"; exit 1; }
 "$expect" "train.ptnd: no such split" "$eval" --checkpoint "$tmp/model.safetensors" --data "$tmp/beds" --out "$tmp/e"
 
+# --limit spreads its objects over the split's categories; --figure draws the paper's Figure 2.
+"$data" synth --categories bed,train --count 2 --views 4 --azimuth-step 90 --test-share 1 --out "$tmp/two" >/dev/null
+"$eval" --checkpoint "$tmp/model.safetensors" --checkpoint "$tmp/model2.safetensors" --data "$tmp/two" \
+  --baselines-from "$tmp/data" --limit 2 --figure 2 --out "$tmp/eval-two" >"$tmp/eval-two.txt" ||
+  { echo "ptn-eval --limit --figure failed"; cat "$tmp/eval-two.txt"; exit 1; }
+grep -A3 '"bed": {' "$tmp/eval-two/eval.json" | grep -q '"instances": 4' || { echo "--limit 2: no bed"; exit 1; }
+grep -A3 '"train": {' "$tmp/eval-two/eval.json" | grep -q '"instances": 4' || { echo "--limit 2: no train"; exit 1; }
+[ -s "$tmp/eval-two/qualitative.png" ] || { echo "--figure wrote no qualitative.png"; exit 1; }
+
 # ptn-predict from a PNG of another size, and from a dataset view.
 "$predict" --checkpoint "$tmp/model.safetensors" --image "$tmp/eval/iou_per_view.png" --out "$tmp/p1" >/dev/null
 "$predict" --checkpoint "$tmp/model.safetensors" --data "$tmp/data" --object 1 --view 2 --out "$tmp/p2" >/dev/null

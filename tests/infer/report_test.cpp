@@ -92,5 +92,31 @@ TEST(Figure, InputBesideTwoRendersOfThePrediction) {
   EXPECT_EQ(figure_views().size(), 2u);
 }
 
+TEST(Figure, ComparisonHasARowPerObjectAndTwoRendersPerVolume) {
+  std::vector<float> cube(32 * 32 * 32, 0.0f), empty(32 * 32 * 32, 0.0f);
+  for (std::uint32_t d = 8; d < 24; ++d)
+    for (std::uint32_t h = 8; h < 24; ++h)
+      for (std::uint32_t w = 8; w < 24; ++w) cube[(d * 32 + h) * 32 + w] = 0.9f;
+  const data::Image input(64, 64, 3, 255);
+  const std::vector<FigureRow> rows{{input, cube, {cube, empty}}, {input, empty, {empty, cube}}};
+  const data::Image fig = comparison_figure(rows, {"proj", "vol"}, 64);
+  // 7 columns (input, truth and two models, each from two views) and 2 rows of 64-pixel tiles.
+  EXPECT_GT(fig.width, 7u * 64u);
+  EXPECT_LT(fig.width, 8u * 64u);
+  EXPECT_GT(fig.height, 2u * 64u);
+  EXPECT_LT(fig.height, 3u * 64u);
+  // The cube shows where it was given (row 0: truth and proj; row 1: vol), white elsewhere.
+  const std::uint32_t pitch = (fig.width - 2) / 7;
+  auto centre = [&](std::uint32_t row, std::uint32_t column) {
+    return fig.at(2 + row * ((fig.height - 2) / 2) + 32, 2 + column * pitch + 32)[0];
+  };
+  for (std::uint32_t c : {1u, 2u, 3u, 4u}) EXPECT_LT(centre(0, c), 250) << c;
+  for (std::uint32_t c : {5u, 6u}) EXPECT_EQ(centre(0, c), 255) << c;
+  for (std::uint32_t c : {1u, 2u, 3u, 4u}) EXPECT_EQ(centre(1, c), 255) << c;
+  for (std::uint32_t c : {5u, 6u}) EXPECT_LT(centre(1, c), 250) << c;
+  EXPECT_THROW(comparison_figure(rows, {"proj"}, 64), InferError);
+  EXPECT_THROW(comparison_figure({}, {"proj"}, 64), InferError);
+}
+
 }  // namespace
 }  // namespace ptn::infer

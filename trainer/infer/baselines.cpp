@@ -1,5 +1,7 @@
 #include "trainer/infer/baselines.h"
 
+#include <algorithm>
+
 #include "trainer/infer/error.h"
 #include "trainer/infer/predictor.h"
 
@@ -39,6 +41,14 @@ std::vector<float> sample_images(const data::Dataset& d, std::span<const run::Sa
   std::vector<float> out(samples.size() * kImageFloats);
   run::fill_images(d, samples, out);
   return out;
+}
+
+data::Image stored_image(const data::Dataset& d, const run::Sample& sample) {
+  const data::RecordView r = d.record(sample.record);
+  data::Image image(r.image_width, r.image_height, r.image_channels);
+  const std::span<const std::uint8_t> bytes = r.image(sample.view);
+  std::copy(bytes.begin(), bytes.end(), image.pixels.begin());
+  return image;
 }
 
 std::vector<float> sample_volumes(const data::Dataset& d, std::span<const run::Sample> samples) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trainer/data/dataset/reader.h"
+#include "trainer/data/image.h"
 #include "trainer/run/batch.h"
 
 namespace ptn::infer {
@@ -23,6 +24,9 @@ std::vector<run::Sample> training_subsample(const data::Dataset& train, std::siz
 // Input images [n, 3, 64, 64] in [-1, 1] of the samples (the model's input, and the
 // pixel features of the nearest-neighbour baseline).
 std::vector<float> sample_images(const data::Dataset& d, std::span<const run::Sample> samples);
+
+// The stored RGB image of a sample, as rendered (for pictures).
+data::Image stored_image(const data::Dataset& d, const run::Sample& sample);
 
 // Ground-truth volumes [n, 32^3] of the samples' objects, 0 or 1.
 std::vector<float> sample_volumes(const data::Dataset& d, std::span<const run::Sample> samples);
