@@ -14,6 +14,7 @@ OpenBLAS (libopenblas0-pthread).
 import argparse
 import json
 import math
+import os
 import struct
 import sys
 import time
@@ -21,6 +22,10 @@ import time
 import numpy as np
 import torch
 import torch.nn.functional as F
+
+# The network itself is python/ptn_torch's (docs/interop.md), the one definition of it.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "python"))
+from ptn_torch.model import PtnModel  # noqa: E402
 
 # The contained camera preset (docs/camera.md): rho = 3 sqrt(3), f = 2 sqrt(2).
 R3 = math.sqrt(3.0)
@@ -69,21 +74,9 @@ def sampling_points(camera, views, depth, size):
     return np.stack(out)
 
 
-class Ptn(torch.nn.Module):
-    """Encoder and decoder of ../shared/ptn-reference.md section 2, Torch decoder sizes."""
-
-    def __init__(self, f):
-        super().__init__()
-        self.f = f
-        self.encoder = torch.nn.ModuleDict(dict(
-            conv1=torch.nn.Conv2d(3, f, 5, 2, 2), conv2=torch.nn.Conv2d(f, 2 * f, 5, 2, 2),
-            conv3=torch.nn.Conv2d(2 * f, 4 * f, 5, 2, 2), fc1=torch.nn.Linear(4 * f * 64, 16 * f),
-            fc2=torch.nn.Linear(16 * f, 16 * f), identity=torch.nn.Linear(16 * f, 8 * f)))
-        self.decoder = torch.nn.ModuleDict(dict(
-            fc=torch.nn.Linear(8 * f, 8 * f * 27),
-            deconv1=torch.nn.ConvTranspose3d(8 * f, 4 * f, 4, 1, 0),
-            deconv2=torch.nn.ConvTranspose3d(4 * f, 3 * f // 2, 5, 2, 0),
-            deconv3=torch.nn.ConvTranspose3d(3 * f // 2, 1, 6, 2, 1)))
+class Ptn(PtnModel):
+    """ptn_torch.PtnModel (encode, decode, our state_dict names) with the initialisations
+    of nn/ptn_model.cpp's recipes, drawn from torch's generator (another random stream)."""
 
     def init_tf(self, seed):
         """TF initialisation: truncated normal std 0.02 (within 2 std), zero biases."""
@@ -111,16 +104,6 @@ class Ptn(torch.nn.Module):
                     fan_in = w[0].numel()
                 w.copy_(torch.randn(w.shape, generator=gen) * math.sqrt(2.0 / fan_in))
                 module.bias.zero_()
-
-    def encode(self, x):
-        e = self.encoder
-        h = F.relu(e.conv3(F.relu(e.conv2(F.relu(e.conv1(x))))))
-        return F.relu(e.identity(F.relu(e.fc2(F.relu(e.fc1(h.flatten(1)))))))
-
-    def decode(self, z):
-        d = self.decoder
-        h = F.relu(d.fc(z)).view(-1, 8 * self.f, 3, 3, 3)
-        return torch.sigmoid(d.deconv3(F.relu(d.deconv2(F.relu(d.deconv1(h))))))
 
 
 def project(volume, grid):

@@ -1,6 +1,7 @@
 // fill: y[i] = value, as a fill command of the graph (vkCmdFillBuffer with the float's
 // bits): the driver's own memset, at the memory's speed on every device, where a shader's
-// stores ran at 12 % of a copy's speed on lavapipe (docs/benchmarks.md, sixth round).
+// stores ran at 12 % of a copy's speed on lavapipe (docs/benchmarks-history.md, sixth
+// round).
 #pragma once
 
 #include <cstdint>

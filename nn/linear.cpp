@@ -26,7 +26,8 @@ ConvGeometry geometry(const char* op, const Shape& xs, const Shape& ws) {
 }
 
 // Batches up to this size take linear_backward_weight.comp; longer ones the GEMM, whose
-// FMAs per stored value grow with the batch (measured crossover: docs/benchmarks.md).
+// FMAs per stored value grow with the batch (measured crossover: docs/benchmarks.md,
+// "Which variant runs where").
 constexpr std::uint32_t kRankUpdateMaxBatch = 16;
 
 // dW (+)= dy^T x by the rank-update shader, in parts of kLinearBackwardWeightBatch batch

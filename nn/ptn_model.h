@@ -1,6 +1,6 @@
-// ptn_model: the network of Perspective Transformer Nets (../shared/ptn-reference.md
-// section 2): an image encoder to a 512-d identity code, and a voxel decoder to a
-// 32^3 occupancy volume, with the original Torch decoder sizes 3 -> 6 -> 15 -> 32.
+// ptn_model: the network of Perspective Transformer Nets (docs/paper.md, docs/training.md):
+// an image encoder to a 512-d identity code, and a voxel decoder to a 32^3 occupancy
+// volume, with the original Torch decoder sizes 3 -> 6 -> 15 -> 32.
 // forward and backward are recorded into a command graph, layer by layer.
 #pragma once
 

@@ -22,16 +22,16 @@ CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPTN_SAN
 cmake --build "$build" -j"$(nproc)"
 
 # ctest sets the sanitizers' options itself (cmake/Sanitize.cmake); reports land in files.
-# Left out, to keep CI within its time: kill_resume, kill_resume_pretrain and ptn_train_learns,
-# minutes of training each under ASan, whose point is crash safety and learning (the trainers'
-# code they run is run under the sanitizers by ptn_train_resume, ptn_pretrain_cli and
-# bad_input); and the kernel tests of the tiled, columns and storage-buffer GEMM builds, which
+# Left out, to keep CI within its time: kill_resume, kill_resume_pretrain, ptn_train_learns and
+# experiments_tiny, minutes of training each under ASan, whose point is crash safety, learning
+# and the experiment scripts (the programs' code they run is run under the sanitizers by
+# ptn_train_resume, ptn_pretrain_cli, ptn_eval_predict_cli and bad_input); and the kernel tests of the tiled, columns and storage-buffer GEMM builds, which
 # run the lanes tests' host code again (under these limits tiled falls back to lanes).
 # The limits of a small real device (docs/reliability.md, Device limits): scripts/test.sh
 # tests with the device's own, this run with these.
 export PTN_LIMITS=workgroup_count=65535,storage_buffer_range=64M,shared_memory=16K,invocations=128
 status=0
-skip='^(kill_resume|kill_resume_pretrain|ptn_train_learns)$|(WithTiled|WithColumns|FromStorageBuffers)$'
+skip='^(kill_resume|kill_resume_pretrain|ptn_train_learns|experiments_tiny)$|(WithTiled|WithColumns|FromStorageBuffers)$'
 ctest --test-dir "$build" -j"$(nproc)" --output-on-failure -E "$skip" || status=1
 reports=("$build"/sanitizer-reports/*)
 if [ -e "${reports[0]}" ]; then

@@ -9,7 +9,7 @@
 // a bounds check and a scalar access per component, while an rgba32f texel load is 8
 // plain 16-byte loads and a transpose; a store stays a loop, so fewer, wider components
 // make it cheaper. 16 MiB of y = 2x on lavapipe, cpu family 25: storage vec4s 3.8 GB/s,
-// these 6.5 GB/s (docs/benchmarks.md, sixth round, BM_Stream).
+// these 6.5 GB/s (docs/benchmarks-history.md, sixth round, BM_Stream).
 //   PTN_STREAM_IN(b, name)   readonly floats, read as PTN_LOAD4(name, t) (vec4 t) or
 //                            PTN_LOAD1(name, e) (float e)
 //   PTN_STREAM_OUT(b, name)  writeonly floats, written by PTN_STORE8(name, t, lo, hi)

@@ -80,6 +80,7 @@ add_test(NAME ptn_data_error_no_meshes COMMAND ${expect} "no .obj or .off meshes
 add_subdirectory(checkpoint)
 add_subdirectory(export)
 add_subdirectory(infer)
+add_subdirectory(python)
 
 # ptn-train end to end: interrupted and resumed runs agree bit for bit; one-line errors.
 # COST: seconds each took on the 2-vCPU VM. A clean build has no timings of earlier runs,

@@ -7,7 +7,7 @@ import json
 import os
 import sys
 
-# The paper's test IoU (Yan et al. 2016, on ShapeNet renders; shared/ptn-reference.md).
+# The paper's test IoU (Yan et al. 2016, on ShapeNet renders; docs/paper.md).
 PAPER_CHAIR = {"all": {"proj": 0.5027, "comb": 0.5067, "vol": 0.4983, "nn": 0.3557},
                "narrow": {"proj": 0.4583, "comb": 0.4429, "vol": 0.4380, "nn": 0.3073},
                "sparse": {"proj": 0.4869, "comb": 0.4682, "vol": 0.4646, "nn": 0.3084}}

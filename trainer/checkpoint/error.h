@@ -1,14 +1,11 @@
-// Errors of checkpoint reading and writing: one line naming the file and the cause.
+// Errors of checkpoint reading and writing: a malformed or unreadable checkpoint, a bad tensor or a failed write.
 #pragma once
 
-#include <stdexcept>
+#include "trainer/error.h"
 
 namespace ptn::ckpt {
 
-// A malformed or unreadable checkpoint, a bad tensor, or a failed write; what() is one line.
-class CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+struct CheckpointErrorTag;
+using CheckpointError = Error<CheckpointErrorTag>;
 
 }  // namespace ptn::ckpt

@@ -1,14 +1,11 @@
-// Errors of the data pipeline: one line naming the file and the cause.
+// Errors of the data pipeline: bad input (a mesh, a dataset, a directory) or a failed write.
 #pragma once
 
-#include <stdexcept>
+#include "trainer/error.h"
 
 namespace ptn::data {
 
-// Bad input (a mesh, a dataset, a directory) or a failed write; what() is one line.
-class DataError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+struct DataErrorTag;
+using DataError = Error<DataErrorTag>;
 
 }  // namespace ptn::data

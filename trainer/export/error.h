@@ -1,14 +1,11 @@
-// Errors of the exporters and plots: one line naming the file (or plot) and the cause.
+// Errors of the exporters and plots: a bad argument, a malformed file or a failed write.
 #pragma once
 
-#include <stdexcept>
+#include "trainer/error.h"
 
 namespace ptn::out {
 
-// A bad argument, a malformed file or a failed write; what() is one line.
-class ExportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+struct ExportErrorTag;
+using ExportError = Error<ExportErrorTag>;
 
 }  // namespace ptn::out

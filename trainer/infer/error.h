@@ -1,14 +1,11 @@
-// Errors of prediction and evaluation: one line naming the file (or input) and the cause.
+// Errors of prediction and evaluation: a missing or unusable checkpoint, dataset or input, or a bad argument.
 #pragma once
 
-#include <stdexcept>
+#include "trainer/error.h"
 
 namespace ptn::infer {
 
-// A missing or unusable checkpoint, dataset or input, or a bad argument; what() is one line.
-class InferError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+struct InferErrorTag;
+using InferError = Error<InferErrorTag>;
 
 }  // namespace ptn::infer

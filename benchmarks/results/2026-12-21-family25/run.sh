@@ -1,4 +1,4 @@
-# The commands behind this folder's files (docs/benchmarks.md, sixth round), as run on
+# The commands behind this folder's files (docs/benchmarks-history.md, sixth round), as run on
 # 2026-12-21 from /work/main with the build in build/ and, in /tmp/old, a worktree of 61a50d8
 # (the code before the round) with its own build/.
 export XDG_RUNTIME_DIR=/tmp PTN_VALIDATION=0

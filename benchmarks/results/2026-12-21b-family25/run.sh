@@ -1,4 +1,4 @@
-# The commands behind this folder's files (docs/benchmarks.md, seventh round), as run on
+# The commands behind this folder's files (docs/benchmarks-history.md, seventh round), as run on
 # 2026-12-21 from /work/main with the build in build/ and, in /tmp/old, a worktree of
 # 5760fd6 (steps run one at a time, before the pipelined TrainStep) with its own build/.
 set -u

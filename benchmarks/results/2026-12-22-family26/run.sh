@@ -1,4 +1,4 @@
-# The commands behind this folder's files (docs/benchmarks.md, eighth round), as run on
+# The commands behind this folder's files (docs/benchmarks-history.md, eighth round), as run on
 # 2026-12-22 from /work/main with the build in build/ (0cdecbe: the columns variant and the
 # flipped backward-data) and, in /tmp/x, a clone of ac97968 (before them) with its own build/.
 set -u
