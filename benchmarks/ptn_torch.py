@@ -15,7 +15,6 @@ import argparse
 import json
 import math
 import os
-import struct
 import sys
 import time
 
@@ -25,35 +24,12 @@ import torch.nn.functional as F
 
 # The network itself is python/ptn_torch's (docs/interop.md), the one definition of it.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "python"))
+from ptn_torch.dataset import read_ptnd  # noqa: E402
 from ptn_torch.model import PtnModel  # noqa: E402
 
 # The contained camera preset (docs/camera.md): rho = 3 sqrt(3), f = 2 sqrt(2).
 R3 = math.sqrt(3.0)
 CAMERA = dict(focal=2.0 * math.sqrt(2.0), distance=3.0 * R3, near=2.0 * R3, far=4.0 * R3)
-
-
-def read_ptnd(path):
-    """The reader of docs/dataset.md, without the checksums: images, masks, volumes."""
-    buf = np.memmap(path, dtype=np.uint8, mode="r")
-    (magic, version, _, count, index_offset, _, W, H, C, Wm, Hm, N, K, _,
-     focal, distance, near, far, _, _) = struct.unpack_from("<8sIIQQQ8I4dII", buf, 0)
-    assert magic == b"PTND\r\n\x1a\n" and version == 1, path
-    index = np.frombuffer(buf, count=count, offset=index_offset, dtype=np.dtype([
-        ("offset", "<u8"), ("size", "<u8"), ("category", "<u4"), ("crc", "<u4"),
-        ("id_len", "<u4"), ("source_len", "<u4")]))
-    pad8 = lambda n: (n + 7) & ~7
-    images, masks, volumes = [], [], []
-    for e in index:
-        i = int(e["offset"]) + 16 + pad8(int(e["id_len"]) + int(e["source_len"]))
-        m = i + pad8(K * H * W * C)
-        v = m + pad8(K * Hm * Wm)
-        images.append(buf[i:m].reshape(K, H, W, C)[..., :3])
-        masks.append(buf[m:m + K * Hm * Wm].reshape(K, Hm, Wm))
-        volumes.append(np.unpackbits(buf[v:v + (N**3 + 7) // 8], bitorder="little")[:N**3].reshape(N, N, N))
-    views = np.frombuffer(buf, "<f8", 2 * K, 112).reshape(K, 2)
-    camera = dict(focal=focal, distance=distance, near=near, far=far)
-    return dict(images=np.stack(images), masks=np.stack(masks), volumes=np.stack(volumes),
-                views=views, camera=camera)
 
 
 def sampling_points(camera, views, depth, size):

@@ -4,6 +4,16 @@
 // z[b][i*J + j] = x1[b][i] x2[b][j] (nn/outer_product.h), W being [O, I*J] in memory.
 // z and dz live in Graph::scratch buffers; the backward computes z again (B*I*J floats,
 // a small part of the GEMM's cost) so that callers keep nothing between the two passes.
+//
+// Shaders per direction, launched from nn/bilinear.cpp through nn/outer_product.cpp and
+// nn/linear.cpp (whose header lists the GEMM shaders and their builds):
+//   forward          outer_product_forward.comp into z, then linear forward
+//                    (conv_gather.comp)
+//   backward-data    linear backward-data into dz (conv_col.comp, CONV_FLAG_DIRECT), then
+//                    outer_product_backward.comp into dx1 and dx2
+//   backward-weight  outer_product_forward.comp again, then linear backward-weight
+//                    (linear_backward_weight.comp or conv_weight_grad.comp)
+//   bias gradient    bias_grad.comp, inside linear backward-weight or alone without dweight
 #pragma once
 
 #include <vector>

@@ -1,6 +1,20 @@
 // conv2d: PyTorch Conv2d. x [B, IC, H, W], weight [OC, IC, KH, KW], bias [OC],
 // y [B, OC, OH, OW] with OH = (H + 2 pad - KH) / stride + 1. Built on the
 // convolution GEMM kernels (conv_gemm.h); backward to input, weight and bias.
+//
+// Shaders per direction, launched from nn/conv2d.cpp through nn/conv_gemm.cpp:
+//   forward          conv_gather.comp (conv_gather), bias and activation fused
+//   backward-data    stride 1 and padding < kernel: conv_gather.comp with CONV_FLAG_FLIP;
+//                    otherwise conv_col.comp into a column buffer, then conv_col2im.comp
+//                    (conv_scatter)
+//   backward-weight  conv_weight_grad.comp (conv_weight_grad)
+//   bias gradient    bias_grad.comp (bias_grad)
+//   activation'      activation_backward.comp, run by the caller on dy (nn/activation.h)
+// The GEMM shaders include shaders/gemm.glsl, conv_common.glsl and inputs.glsl; each is
+// built as <name>, <name>_texel and <name>_texel4 (nn/CMakeLists.txt), conv_col2im as
+// <name> and <name>_texel, chosen by conv_gemm.cpp from the device and the views. GEMM
+// variant (resolve_variant): tiled on GPUs; on CPU devices lanes, or columns where M is
+// below 32 (M: OC forward and weight, IC flipped backward-data, IC x KH x KW conv_col).
 #pragma once
 
 #include <array>

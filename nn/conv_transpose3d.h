@@ -2,6 +2,21 @@
 // [IC, OC, KD, KH, KW], bias [OC], y [B, OC, OD, OH, OW] with
 // OD = (D - 1) stride - 2 pad + KD + output_pad. Built on the convolution GEMM
 // kernels (conv_gemm.h); backward to input, weight and bias.
+//
+// Shaders per direction, launched from nn/conv_transpose3d.cpp through nn/conv_gemm.cpp:
+//   forward          conv_col.comp into a column buffer, then conv_col2im.comp, which
+//                    adds the taps, bias and activation (conv_scatter); a 1x1x1 kernel
+//                    of stride 1, no pad, bias or activation: conv_col.comp alone
+//                    (CONV_FLAG_DIRECT)
+//   backward-data    conv_gather.comp (conv_gather)
+//   backward-weight  conv_weight_grad.comp (conv_weight_grad), small = x, large = dy
+//   bias gradient    bias_grad.comp (bias_grad) over dy
+//   activation'      activation_backward.comp, run by the caller on dy (nn/activation.h)
+// The GEMM shaders include shaders/gemm.glsl, conv_common.glsl and inputs.glsl; each is
+// built as <name>, <name>_texel and <name>_texel4 (nn/CMakeLists.txt), conv_col2im as
+// <name> and <name>_texel, chosen by conv_gemm.cpp from the device and the views. GEMM
+// variant (resolve_variant): tiled on GPUs; on CPU devices lanes, or columns where M is
+// below 32 (M: OC x KD x KH x KW forward, IC backward-data and weight).
 #pragma once
 
 #include <array>

@@ -12,8 +12,13 @@ function(ptn_test_binary target)
   ptn_unoptimised_when_sanitized(${target})
 endfunction()
 
-# Every tests/*_test.cpp joins the one test binary.
-file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# tests/ mirrors the source tree: runtime/, nn/ and, for trainer/<folder>, <folder>/ (data,
+# checkpoint, export, infer, run, pretrain); tests/ itself tests trainer/'s own files and
+# its programs (the *.sh), beside fuzz/, python/ and sanitizers/.
+# Every *_test.cpp of tests/, runtime/, nn/, run/ and pretrain/ joins the one test binary.
+file(GLOB PTN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/nn/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/run/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pretrain/*_test.cpp)
 add_executable(ptn_tests ${PTN_TEST_SOURCES} test_main.cpp)
 target_link_libraries(ptn_tests PRIVATE ptn_nn ptn_data ptn_run ptn_pretrain GTest::gtest ptn_warnings)
 ptn_test_binary(ptn_tests vk_test.h)

@@ -9,8 +9,9 @@ Standard library, NumPy and PyTorch only; safetensors files are read and written
 package's own `ptn_torch.safetensors`.
 """
 from . import safetensors
+from .dataset import read_ptnd
 from .checkpoint import CheckpointError, checkpoint_f_dim, load_checkpoint, save_checkpoint
 from .model import IMAGE_SIZE, VOXELS, PtnModel, images_from_rgb
 
-__all__ = ["safetensors", "CheckpointError", "checkpoint_f_dim", "load_checkpoint", "save_checkpoint",
+__all__ = ["safetensors", "read_ptnd", "CheckpointError", "checkpoint_f_dim", "load_checkpoint", "save_checkpoint",
            "IMAGE_SIZE", "VOXELS", "PtnModel", "images_from_rgb"]

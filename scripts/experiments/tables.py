@@ -47,7 +47,8 @@ def mean(e, method, category=None):
 
 
 def source(e):
-    return f"{e['split']} split of `{e['dataset']}`: {e['objects']} objects x their views = {e['inputs']} inputs"
+    views = e["inputs"] // max(e["objects"], 1)
+    return f"{e['split']} split of `{e['dataset']}`: {e['objects']} objects x {views} views = {e['inputs']} inputs"
 
 
 def chair_table(root):

@@ -25,7 +25,7 @@
 // a voxel as occupied when at least a quarter of its 64 fine voxels are. The half-voxel
 // growth of the conservative surface shrinks to an eighth, so the voxels' silhouettes match
 // rendered masks (mean IoU 0.91 over the procedural families, against 0.87 at 1x,
-// tests/dataset_camera_test.cpp). Parts thinner than about half a voxel may vanish;
+// tests/nn/dataset_camera_test.cpp). Parts thinner than about half a voxel may vanish;
 // in a mask at the projector's resolution they would cover under a quarter pixel.
 #pragma once
 

@@ -10,8 +10,8 @@
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
 #include "ptn_nn_shaders.h"
-#include "shaders/scale.h"
-#include "vk_test.h"
+#include "shaders/axpy.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {
@@ -86,9 +86,10 @@ TEST(Limits, ViewLargerThanStorageBufferRangeIsRejected) {
   rt::Context ctx(lowered("storage_buffer_range=4K"));
   rt::Buffer x = ctx.buffer(8192, rt::MemoryKind::Device, "x"), y = ctx.buffer(8192, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx);
-  const rt::Kernel& k = ctx.kernel(shaders::scale);
-  const std::string msg = error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::out(y)}, shader::ScalePush{2048, 1}); });
-  EXPECT_NE(msg.find("kernel 'scale' binding 0"), std::string::npos) << msg;
+  const rt::Kernel& k = ctx.kernel(shaders::axpy);
+  const std::string msg =
+      error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(y), rt::out(y)}, shader::AxpyPush{2048, 1}); });
+  EXPECT_NE(msg.find("kernel 'axpy' binding 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("a view of 8192 bytes exceeds"), std::string::npos) << msg;
   EXPECT_NE(msg.find("maxStorageBufferRange"), std::string::npos) << msg;
   // The element-wise launchers split such views themselves (nn/stream.h).

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "nn/adam.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -3,7 +3,7 @@
 // no multiple of 4) and the vec4 path, finite differences of the forward, a lowered
 // workgroup count, and the shape errors.
 #include "nn/upsample_nearest2x.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

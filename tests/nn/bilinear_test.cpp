@@ -6,7 +6,7 @@
 
 #include "nn/activation.h"
 #include "nn/bilinear.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

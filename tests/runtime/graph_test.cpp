@@ -7,7 +7,7 @@
 #include "nn/reduce_sum.h"
 #include "runtime/error.h"
 #include "runtime/graph.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

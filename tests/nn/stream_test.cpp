@@ -1,4 +1,4 @@
-// The element-wise kernels of shaders/stream.glsl (fill, axpy, scale, activations) in
+// The element-wise kernels of shaders/stream.glsl (fill, axpy, activations) in
 // both builds: against their references at counts that are and are not multiples of 8,
 // bit for bit the same in the CPU build (lavapipe's default) and in the storage build
 // (the GPUs', forced here by a texel-buffer limit of 1), and the launches that split them.
@@ -7,41 +7,37 @@
 #include "nn/activation.h"
 #include "nn/axpy.h"
 #include "nn/fill.h"
-#include "nn/scale.h"
 #include "nn/stream.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {
 
-// fill, axpy, scale in place and tanh forward and backward over n floats; their results.
+// fill, axpy and tanh forward and backward over n floats; their results.
 std::vector<std::vector<float>> run_all(rt::Context& c, std::uint32_t n) {
-  nn::Tensor x(c, {n}, "x"), y(c, {n}, "y"), s(c, {n}, "s"), t(c, {n}, "t"), dt(c, {n}, "dt"), f(c, {n}, "f");
+  nn::Tensor x(c, {n}, "x"), y(c, {n}, "y"), t(c, {n}, "t"), dt(c, {n}, "dt"), f(c, {n}, "f");
   c.upload(x.buffer(), random_floats(n, 1));
   c.upload(y.buffer(), random_floats(n, 2));
-  c.upload(s.buffer(), random_floats(n, 3));
   c.upload(dt.buffer(), random_floats(n, 4));
   rt::Graph g(c);
   nn::fill(g, f.buffer(), n, 0.25f);
   nn::axpy(g, -1.5f, x.buffer(), y.buffer(), n);
-  nn::scale(g, s, s, 3.0f);
   nn::activation_forward(g, nn::Activation::Tanh, x, t);
   nn::activation_backward(g, nn::Activation::Tanh, t, dt, dt);
   g.run();
-  return {c.download<float>(f.buffer()), c.download<float>(y.buffer()), c.download<float>(s.buffer()),
-          c.download<float>(t.buffer()), c.download<float>(dt.buffer())};
+  return {c.download<float>(f.buffer()), c.download<float>(y.buffer()), c.download<float>(t.buffer()),
+          c.download<float>(dt.buffer())};
 }
 
 std::vector<std::vector<float>> reference(std::uint32_t n) {
-  std::vector<float> f(n), y = random_floats(n, 2), s = random_floats(n, 3);
+  std::vector<float> f(n), y = random_floats(n, 2);
   const std::vector<float> x = random_floats(n, 1), d = random_floats(n, 4);
   nn::fill_reference(f, 0.25f);
   nn::axpy_reference(-1.5f, x, y);
-  nn::scale_reference(3.0f, s, s);
   std::vector<double> t(n), dt(n);
   nn::activation_forward_reference(nn::Activation::Tanh, to_double(x), t);
   nn::activation_backward_reference(nn::Activation::Tanh, t, to_double(d), dt);
-  return {f, y, s, std::vector<float>(t.begin(), t.end()), std::vector<float>(dt.begin(), dt.end())};
+  return {f, y, std::vector<float>(t.begin(), t.end()), std::vector<float>(dt.begin(), dt.end())};
 }
 
 TEST_F(VkTest, StreamKernelsMatchTheirReferencesInBothBuilds) {

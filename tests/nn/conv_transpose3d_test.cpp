@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "nn/conv_transpose3d.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

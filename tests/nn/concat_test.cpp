@@ -4,7 +4,7 @@
 // accumulation of one and not the other, the float path (widths no multiple of 4) and the
 // vec4 path, finite differences of the forward, a lowered workgroup count, shape errors.
 #include "nn/concat.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

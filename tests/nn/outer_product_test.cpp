@@ -2,7 +2,7 @@
 // the double-precision reference, at odd sizes, wide rows and the rotator's; accumulate
 // and optional gradients; shape, overlap and device-limit errors.
 #include "nn/outer_product.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "nn/iou.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

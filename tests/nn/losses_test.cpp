@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "nn/losses.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -2,7 +2,7 @@
 // steps on one batch that lower the loss, and runs that are bit-identical.
 #include "nn/pretrain_step.h"
 #include "nn/ptn_model.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -9,7 +9,7 @@
 #include "trainer/data/mesh/voxelize.h"
 #include "trainer/data/render/render.h"
 #include "trainer/data/synth/synth.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

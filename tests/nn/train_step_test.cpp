@@ -8,7 +8,7 @@
 #include "nn/losses.h"
 #include "nn/perspective_projection.h"
 #include "nn/train_step.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -3,7 +3,7 @@
 // weight gradient of batches up to 16 with IN a multiple of 4 runs the rank-update shader
 // linear_backward_weight (in parts of 8 batch entries), other shapes the GEMM.
 #include "nn/linear.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

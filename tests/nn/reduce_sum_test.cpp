@@ -2,7 +2,7 @@
 #include <cstring>
 
 #include "nn/reduce_sum.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

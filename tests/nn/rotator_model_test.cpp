@@ -4,7 +4,7 @@
 // as PtnModel's.
 #include "nn/ptn_model.h"
 #include "nn/rotator_model.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -8,7 +8,7 @@
 #include "runtime/spirv_reflect.h"
 #include "shaders/axpy.h"
 #include "shaders/conv.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "runtime/error.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "runtime/error.h"
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

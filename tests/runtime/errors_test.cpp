@@ -1,7 +1,7 @@
 // Error paths: each gives one message saying what went wrong and what to do.
 #include <cstdlib>
 
-#include "vk_test.h"
+#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {
