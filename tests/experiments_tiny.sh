@@ -27,6 +27,14 @@ python3 "$repo/scripts/experiments/tables.py" "$t" >"$PTN_EXP_DIR/tables.md"
 [ "$(grep -c '^### Table\|^### Supplementary' "$PTN_EXP_DIR/tables.md")" -eq 4 ] || { echo "tables missing"; exit 1; }
 grep -q 'Not run yet' "$PTN_EXP_DIR/tables.md" && { echo "tables.py misses results"; cat "$PTN_EXP_DIR/tables.md"; exit 1; }
 grep -q '^| wardrobe |' "$PTN_EXP_DIR/tables.md" || { echo "no out-of-category rows"; exit 1; }
+# publish.sh: the evaluations and logs without checkpoints, the tables and the retrieval bounds.
+PTN_RESULTS_DIR=$PTN_EXP_DIR/published "$repo/scripts/experiments/publish.sh" tiny >/dev/null
+p=$PTN_EXP_DIR/published/tiny
+[ -s "$p/chair-all/test/qualitative.png" ] && [ -s "$p/multiclass/proj/log.jsonl" ] && cmp -s "$p/tables.md" "$PTN_EXP_DIR/tables.md" ||
+  { echo "publish.sh: missing files"; exit 1; }
+[ "$(grep -c '^| \*\*all\*\* |' "$p/retrieval.md")" -eq 4 ] || { echo "publish.sh: retrieval.md incomplete"; cat "$p/retrieval.md"; exit 1; }
+[ -z "$(find "$p" -name '*.safetensors' -o -name '*.ptnd')" ] || { echo "publish.sh copied checkpoints or data"; exit 1; }
+rm -r "$PTN_EXP_DIR/published"
 find "$t" -type f -exec md5sum {} + | sort -k2 >"$PTN_EXP_DIR/before"
 run
 grep -q ': training [0-9]\|: pre-training the\|: resuming' "$PTN_EXP_DIR/log" && { echo "a second run trained again"; cat "$PTN_EXP_DIR/log"; exit 1; }
