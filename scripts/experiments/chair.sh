@@ -10,7 +10,7 @@
 #   45 degrees apart): they restrict training's input and supervising views, while
 #   evaluation still takes all 24 views as inputs.
 #   small: 400 procedural chairs, 2000 steps a model at f_dim 16, the encoder trained with
-#   the decoder; about 20 minutes on two cores of cpu family 26 and 35 on family 25
+#   the decoder; 28 minutes on two cores of cpu family 26 while builds shared them
 #   (docs/results.md). paper: 2000 chairs (or ShapeNet's with PTN_SHAPENET=ROOT), f_dim 64,
 #   80000 steps after pre-training the encoder: for a GPU.
 # Re-running it continues an interrupted run; delete a directory to redo that part.
