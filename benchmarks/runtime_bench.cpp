@@ -154,8 +154,9 @@ void BM_Load(benchmark::State& state) {
   rt::KernelSpec spec;
   spec.workgroup = {8, 1, 1};
   const rt::ShaderCode* const shaders[] = {&ptn::bench_shaders::load_ssbo, &ptn::bench_shaders::load_ubo,
-                                            &ptn::bench_shaders::load_texel, &ptn::bench_shaders::load_texel4};
-  static const char* const kLabels[] = {"storage buffer", "uniform buffer", "r32f texel buffer", "rgba32f texel buffer"};
+                                           &ptn::bench_shaders::load_texel, &ptn::bench_shaders::load_texel4};
+  static const char* const kLabels[] = {"storage buffer", "uniform buffer", "r32f texel buffer",
+                                        "rgba32f texel buffer"};
   const rt::Kernel& k = ctx.kernel(*shaders[state.range(0)], spec);
   rt::Buffer a = ctx.buffer(65536, rt::MemoryKind::Device, "a");
   rt::Buffer o = ctx.buffer(1024 * 8 * sizeof(float), rt::MemoryKind::Device, "o");
@@ -222,7 +223,8 @@ void BM_Stream(benchmark::State& state) {
   spec.workgroup = {64, 1, 1};
   if (mode >= 4) spec.constants = {{3, mode - 4}};
   const rt::ShaderCode* const shaders[] = {&ptn::bench_shaders::stream_ssbo, &ptn::bench_shaders::stream_texel_in,
-                                            &ptn::bench_shaders::stream_texel_out, &ptn::bench_shaders::stream_texel_out1};
+                                           &ptn::bench_shaders::stream_texel_out,
+                                           &ptn::bench_shaders::stream_texel_out1};
   const rt::Kernel& k = ctx.kernel(mode >= 4 ? ptn::bench_shaders::stream_u64 : *shaders[mode], spec);
   rt::Buffer x = ctx.buffer(kFloats * 4, rt::MemoryKind::Device, "x");
   rt::Buffer y = ctx.buffer(kFloats * 4, rt::MemoryKind::Device, "y");
@@ -232,7 +234,7 @@ void BM_Stream(benchmark::State& state) {
   graph.dispatch(k, {kFloats / floats_per_invocation / 64, 1, 1}, {rt::in(x), rt::out(y)});
   const double total = timed_replays(graph, state);
   const double bytes = (mode >= 6 ? 4.0 : 8.0) * kFloats;
-  static const char* const kLabels[] = {"storage/storage", "texel4/storage",   "texel4/texel4", "texel4/texel",
+  static const char* const kLabels[] = {"storage/storage", "texel4/storage",   "texel4/texel4",  "texel4/texel",
                                         "texel4/u64vec2",  "2 texel4/u64vec4", "u64vec4 stores", "2 texel4 loads"};
   state.SetLabel(kLabels[mode]);
   if (total > 0) state.counters["GB_per_s"] = bytes * state.iterations() / total * 1e-9;

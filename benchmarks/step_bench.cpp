@@ -36,7 +36,7 @@ struct Options {
 
 // Device time per step (from the graph's timestamps) and per kernel, over the timed steps.
 struct StepTimes {
-  std::vector<double> device;              // seconds, one per step
+  std::vector<double> device;                // seconds, one per step
   std::map<std::string, double> per_kernel;  // ms, mean per step
   void add(const rt::Graph& g, std::uint32_t steps) {
     double ms = 0;
@@ -88,9 +88,11 @@ void bench(rt::Context& ctx, const Options& o, bool train_encoder) {
   }
   const double mean = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / o.steps;
   const rt::MemoryUsage mem = ctx.memory_usage();
-  std::printf("f_dim %u, batch %u x %u views, %u depth samples, encoder %s: step %.3f s (mean of %u steps), "
-              "%.2f objects/s; device time %.3f s median; device memory %.1f MiB in buffers, %.1f MiB reserved\n",
-              o.f_dim, o.batch, o.views, o.depth, train_encoder ? "trained" : "frozen", mean, o.steps, o.batch / mean, times.median_device(), mem.in_use / 1048576.0, mem.reserved / 1048576.0);
+  std::printf(
+      "f_dim %u, batch %u x %u views, %u depth samples, encoder %s: step %.3f s (mean of %u steps), "
+      "%.2f objects/s; device time %.3f s median; device memory %.1f MiB in buffers, %.1f MiB reserved\n",
+      o.f_dim, o.batch, o.views, o.depth, train_encoder ? "trained" : "frozen", mean, o.steps, o.batch / mean,
+      times.median_device(), mem.in_use / 1048576.0, mem.reserved / 1048576.0);
   times.print_kernels();
   if (o.profile) std::printf("last step, node by node:\n%s", step.graph().profile_report().c_str());
 }
@@ -118,9 +120,10 @@ void bench_rotator(rt::Context& ctx, const Options& o) {
   }
   const double mean = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / o.steps;
   const rt::MemoryUsage mem = ctx.memory_usage();
-  std::printf("rotator f_dim %u, batch %u, %u turns: step %.3f s (mean of %u steps), %.2f objects/s; device time %.3f s "
-              "median; device memory %.1f MiB in buffers\n",
-              o.f_dim, o.batch, K, mean, o.steps, o.batch / mean, times.median_device(), mem.in_use / 1048576.0);
+  std::printf(
+      "rotator f_dim %u, batch %u, %u turns: step %.3f s (mean of %u steps), %.2f objects/s; device time %.3f s "
+      "median; device memory %.1f MiB in buffers\n",
+      o.f_dim, o.batch, K, mean, o.steps, o.batch / mean, times.median_device(), mem.in_use / 1048576.0);
   times.print_kernels();
   if (o.profile) std::printf("last step, node by node:\n%s", step.graph().profile_report().c_str());
 }
@@ -138,7 +141,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps", o.steps, "timed steps (after one untimed)")->check(CLI::PositiveNumber);
   app.add_option("--encoder", encoder, "frozen, trained or both")->check(CLI::IsMember({"frozen", "trained", "both"}));
   app.add_flag("--profile", o.profile, "print every node of the last step");
-  app.add_option("--rotator-turns", o.rotator_turns, "time the encoder pre-training step with this many turns (RNN-K) instead");
+  app.add_option("--rotator-turns", o.rotator_turns,
+                 "time the encoder pre-training step with this many turns (RNN-K) instead");
   app.add_option("--device", device, "Vulkan device index or name substring (or PTN_DEVICE)");
   if (auto status = ptn::parse_command_line(app, argc, argv)) return *status;
   return ptn::run_reporting_errors([&] {

@@ -72,8 +72,8 @@ void activation_backward(rt::Graph& graph, Activation f, const TensorView& y, co
   check_shape("activation_backward", "dx", dx, y.shape);
   if (!in_place_or_disjoint(dx.view, y.view, y.bytes()) || !in_place_or_disjoint(dx.view, dy.view, y.bytes()))
     throw rt::Error("activation_backward: dx overlaps y or dy without being the same view");
-  stream(graph, shaders::activation_backward, shaders::activation_backward_cpu, spec_for(graph.context(), f),
-         y.numel(), {{rt::in(y.view)}, {rt::in(dy.view)}, {rt::out(dx.view)}}, shader::ActivationPush{0}, {2, 12},
+  stream(graph, shaders::activation_backward, shaders::activation_backward_cpu, spec_for(graph.context(), f), y.numel(),
+         {{rt::in(y.view)}, {rt::in(dy.view)}, {rt::out(dx.view)}}, shader::ActivationPush{0}, {2, 12},
          std::string("activation_backward ") + to_string(f));
 }
 

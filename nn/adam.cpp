@@ -24,7 +24,12 @@ shader::AdamHyper adam_hyper(const AdamConfig& config, std::uint32_t step) {
   if (!(config.beta1 >= 0 && config.beta1 < 1 && config.beta2 >= 0 && config.beta2 < 1))
     throw rt::Error("adam: betas must lie in [0, 1), got " + std::to_string(config.beta1) + " and " +
                     std::to_string(config.beta2));
-  return {config.lr,           config.beta1, config.beta2, config.eps, config.weight_decay, step,
+  return {config.lr,
+          config.beta1,
+          config.beta2,
+          config.eps,
+          config.weight_decay,
+          step,
           static_cast<float>(step_size(config, step))};
 }
 
@@ -51,8 +56,15 @@ void adam(rt::Graph& graph, const TensorView& param, const TensorView& grad, con
   const rt::BufferView h{hyper.buffer, hyper.offset, kAdamHyperBytes};
   const rt::BufferView flag{nonfinite.buffer, nonfinite.offset, sizeof(std::uint32_t)};
   stream(graph, shaders::adam, shaders::adam_cpu, spec, grad.numel(),
-         {{rt::in(h), false}, {rt::in(grad.view)}, {rt::in(param.view)}, {rt::in(m.view)}, {rt::in(v.view)},
-          {rt::out(param.view)}, {rt::out(m.view)}, {rt::out(v.view)}, {rt::inout(flag), false}},
+         {{rt::in(h), false},
+          {rt::in(grad.view)},
+          {rt::in(param.view)},
+          {rt::in(m.view)},
+          {rt::in(v.view)},
+          {rt::out(param.view)},
+          {rt::out(m.view)},
+          {rt::out(v.view)},
+          {rt::inout(flag), false}},
          shader::AdamPush{0}, {14, 28}, "adam");
 }
 

@@ -42,8 +42,8 @@ void launch(rt::Graph& graph, const char* op, const rt::ShaderCode& code, bool w
 }
 
 // dx (+)= dy's columns [offset, offset + dx's width), in units of 4 floats where all line up.
-void backward_one(rt::Graph& graph, const TensorView& dy, const TensorView& dx, std::uint32_t offset,
-                  bool accumulate, const char* name) {
+void backward_one(rt::Graph& graph, const TensorView& dy, const TensorView& dx, std::uint32_t offset, bool accumulate,
+                  const char* name) {
   const std::uint32_t row = dy.shape[1], width = dx.shape[1];
   const bool wide = row % 4 == 0 && width % 4 == 0 && offset % 4 == 0 && aligned(dy) && aligned(dx);
   const std::uint32_t unit = wide ? 4 : 1;
@@ -83,9 +83,9 @@ void concat_backward(rt::Graph& graph, const TensorView& dy, const TensorView& d
     throw rt::Error(std::string(op) + ": dy has shape " + to_string(dy.shape) + ", expected " +
                     to_string({batch, a + c}) + " (dx1's width + dx2's)");
   if (!(want1 && want2) && std::max(a, c) >= d)
-    throw rt::Error(std::string(op) + ": dy has shape " + to_string(dy.shape) + ", expected [" +
-                    std::to_string(batch) + ", D] with D > " + std::to_string(std::max(a, c)) + " (" +
-                    (want1 ? "dx1" : "dx2") + "'s width, and the other's > 0)");
+    throw rt::Error(std::string(op) + ": dy has shape " + to_string(dy.shape) + ", expected [" + std::to_string(batch) +
+                    ", D] with D > " + std::to_string(std::max(a, c)) + " (" + (want1 ? "dx1" : "dx2") +
+                    "'s width, and the other's > 0)");
   if (want1) check_no_overlap(op, "dx1", dx1, "dy", dy);
   if (want2) check_no_overlap(op, "dx2", dx2, "dy", dy);
   if (want1 && want2) check_no_overlap(op, "dx1", dx1, "dx2", dx2);

@@ -41,8 +41,8 @@ Shape conv2d_output_shape(const Shape& x, const Shape& w, const Conv2dParams& p)
   return {x[0], w[0], out(x[2], w[2], p.stride[0], p.padding[0]), out(x[3], w[3], p.stride[1], p.padding[1])};
 }
 
-void conv2d_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias,
-                    const TensorView& y, const Conv2dParams& p) {
+void conv2d_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias, const TensorView& y,
+                    const Conv2dParams& p) {
   const ConvGeometry geo = geometry(x.shape, w.shape, p);
   check_shape("conv2d_forward", "x", x, x.shape);
   check_shape("conv2d_forward", "weight", w, w.shape);

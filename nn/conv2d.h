@@ -28,7 +28,7 @@ namespace ptn::nn {
 
 struct Conv2dParams {
   std::array<std::uint32_t, 2> stride{1, 1}, padding{0, 0};  // (h, w)
-  Activation activation = Activation::None;      // of the forward output
+  Activation activation = Activation::None;                  // of the forward output
   GemmVariant variant = GemmVariant::Auto;
 };
 

@@ -25,7 +25,9 @@ constexpr double kSerialBiasSum = 256;
 // 16 columns per tile (kGemmWide) unless N is small, as for linear layers (N = batch).
 bool wide(std::uint64_t n) { return n >= 16; }
 
-std::uint32_t variant_constant(GemmVariant v) { return v == GemmVariant::Tiled ? 1 : v == GemmVariant::Columns ? 2 : 0; }
+std::uint32_t variant_constant(GemmVariant v) {
+  return v == GemmVariant::Tiled ? 1 : v == GemmVariant::Columns ? 2 : 0;
+}
 
 rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n) {
   rt::KernelSpec spec;
@@ -36,7 +38,8 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
   } else {
     const bool lanes = v == GemmVariant::Lanes;
     spec.workgroup = {subgroup_workgroup(ctx), 1, 1};
-    spec.constants = {{3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
+    spec.constants = {
+        {3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }
   return spec;
@@ -63,18 +66,21 @@ const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout l
 // 8-column tiles per workgroup of the lanes variant: about 2048 k per workgroup, since
 // lavapipe's cost per workgroup swamps short sums (deconv2 forward, k = 256: 1.7x).
 std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
-  return v == GemmVariant::Tiled ? 1 : static_cast<std::uint32_t>(std::clamp<std::uint64_t>(2048 / std::max<std::uint64_t>(k, 1), 1, 64));
+  return v == GemmVariant::Tiled
+             ? 1
+             : static_cast<std::uint32_t>(std::clamp<std::uint64_t>(2048 / std::max<std::uint64_t>(k, 1), 1, 64));
 }
 
 std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                                          std::uint32_t tiles) {
   const std::uint64_t lanes = k.workgroup()[0];
   const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : v == GemmVariant::Columns ? 8 : 8 * lanes;
-  const std::uint64_t tn = v == GemmVariant::Tiled   ? 64
+  const std::uint64_t tn = v == GemmVariant::Tiled     ? 64
                            : v == GemmVariant::Columns ? 8 * lanes * tiles
                                                        : (wide(n) ? 16ull : 8ull) * tiles;
   const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
-  if (gm > UINT32_MAX || gn > UINT32_MAX) throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
+  if (gm > UINT32_MAX || gn > UINT32_MAX)
+    throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
   return {static_cast<std::uint32_t>(gm), static_cast<std::uint32_t>(gn), 1};
 }
 
@@ -95,13 +101,14 @@ shader::ConvPush push_of(const ConvGeometry& g, const ConvOptions& o, std::uint3
 
 // The shaders index with 32-bit integers.
 void check_geometry(const char* op, const ConvGeometry& g) {
-  const double big = std::max({double(g.batch) * g.large_c * double(g.large_size()),
-                               double(g.batch) * g.small_c * double(g.small_size()),
-                               double(g.small_c) * g.large_c * double(g.taps()),
-                               double(g.large_c) * double(g.taps()) * g.batch * double(g.small_size())});
+  const double big =
+      std::max({double(g.batch) * g.large_c * double(g.large_size()),
+                double(g.batch) * g.small_c * double(g.small_size()), double(g.small_c) * g.large_c * double(g.taps()),
+                double(g.large_c) * double(g.taps()) * g.batch * double(g.small_size())});
   if (big >= 4294967296.0) throw rt::Error(std::string(op) + ": tensor too large for 32-bit indexing");
   for (int d = 0; d < 3; ++d)
-    if (g.stride[d] == 0 || g.kernel[d] == 0) throw rt::Error(std::string(op) + ": kernel size and stride must be positive");
+    if (g.stride[d] == 0 || g.kernel[d] == 0)
+      throw rt::Error(std::string(op) + ": kernel size and stride must be positive");
 }
 
 std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.empty() ? fallback : o.name; }
@@ -109,10 +116,11 @@ std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.
 // Dispatches a GEMM kernel over k in [0, K), in parts that keep each invocation's
 // loop below the device's iteration limit. Parts after the first add to the
 // output; bias and activation apply once, in the last. The output is the last arg.
-void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
-                   std::uint64_t K, std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work,
-                   const std::string& name) {
-  const std::uint64_t per_trip = v == GemmVariant::Tiled ? 16 : v == GemmVariant::Columns ? 1 : 4;  // k per loop iteration
+void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n, std::uint64_t K,
+                   std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work, const std::string& name) {
+  const std::uint64_t per_trip = v == GemmVariant::Tiled     ? 16
+                                 : v == GemmVariant::Columns ? 1
+                                                             : 4;  // k per loop iteration
   const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
   const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
   const std::uint32_t tiles = n_tiles(v, std::min(K, chunk));
@@ -168,11 +176,10 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const GemmVariant v = resolve_variant(g.context(), o.variant, geo.small_c);
   // A = weight [small_c][large_c * taps], contiguous along k (flipped: backwards).
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 && !o.flip ? kAAlongK : kAScalar;
-  const rt::Kernel& k =
-      g.context().kernel(gemm_code(g.context(), v, layout,
-                                   {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
-                                   weight, large),
-                         gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
+  const rt::Kernel& k = g.context().kernel(
+      gemm_code(g.context(), v, layout, {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
+                weight, large),
+      gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
@@ -199,8 +206,8 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   if (direct) {
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
-                  push_of(geo, o, CONV_FLAG_DIRECT), {2.0 * geo.macs(), double(weight.size + small.size + out_large.size)},
-                  name);
+                  push_of(geo, o, CONV_FLAG_DIRECT),
+                  {2.0 * geo.macs(), double(weight.size + small.size + out_large.size)}, name);
     return;
   }
   // The column buffer holds whole objects, as many as one descriptor may cover: a device
@@ -210,9 +217,10 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
       std::clamp<std::uint64_t>(ctx.limits().max_storage_buffer_range / object_bytes, 1, geo.batch));
   const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
   // Columns as texel buffers where they fit, on CPU devices (conv_col2im.comp).
-  const rt::Kernel& col2im = ctx.kernel(
-      v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel : shaders::conv_col2im,
-      elementwise_spec(ctx));
+  const rt::Kernel& col2im =
+      ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
+                                                                                   : shaders::conv_col2im,
+                 elementwise_spec(ctx));
   const bool has_bias = bias.buffer != nullptr;
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
     ConvGeometry piece = geo;
@@ -222,8 +230,9 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     col_options.accumulate = false;
     shader::ConvPush push = push_of(piece, col_options, 0);
     push.batch_begin = first;
-    dispatch_gemm(g, gemm, v, m, piece.batch * geo.small_size(), geo.small_c, {rt::in(weight), rt::in(small), rt::out(col)},
-                  push, {2.0 * piece.macs(), double(weight.size + small.size + col.size)}, part + " gemm");
+    dispatch_gemm(g, gemm, v, m, piece.batch * geo.small_size(), geo.small_c,
+                  {rt::in(weight), rt::in(small), rt::out(col)}, push,
+                  {2.0 * piece.macs(), double(weight.size + small.size + col.size)}, part + " gemm");
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
@@ -247,16 +256,16 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   const ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
   const rt::Kernel& k = g.context().kernel(
       gemm_code(g.context(), v, layout,
-                {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4},
-                small, large),
+                {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4}, small,
+                large),
       gemm_spec(g.context(), v, layout, geo.large_c * geo.taps()));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
                 {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
 }
 
-void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions,
-               rt::BufferView dy, rt::BufferView db, bool accumulate, std::string name) {
+void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions, rt::BufferView dy,
+               rt::BufferView db, bool accumulate, std::string name) {
   ConvGeometry geo;
   geo.batch = batch;
   geo.small_c = channels;
@@ -280,8 +289,8 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
       serial ? k.groups_for({channels, 1, 1}) : std::array<std::uint32_t, 3>{channels, 1, 1};
   ConvOptions o;
   o.accumulate = accumulate;
-  g.dispatch(k, groups, {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)},
-             push_of(geo, o, 0), {double(batch) * channels * double(positions), double(dy.size + db.size)},
+  g.dispatch(k, groups, {rt::in(dy), accumulate ? rt::inout(db) : rt::out(db)}, push_of(geo, o, 0),
+             {double(batch) * channels * double(positions), double(dy.size + db.size)},
              name.empty() ? "bias_grad" : std::move(name));
 }
 

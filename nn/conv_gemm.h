@@ -13,7 +13,6 @@
 
 namespace ptn::nn {
 
-
 // How the GEMM core runs (shaders/gemm.glsl): Auto picks Tiled on GPUs, and on CPU
 // devices Lanes, or Columns for GEMMs of fewer than 32 rows (a Lanes workgroup covers 8 x lanes).
 enum class GemmVariant { Auto, Lanes, Tiled, Columns };
@@ -38,8 +37,8 @@ struct ConvOptions {
   Activation activation = Activation::None;
   bool accumulate = false;  // add to the output instead of overwriting it
   GemmVariant variant = GemmVariant::Auto;
-  std::string name;         // node name in profiles
-  bool flip = false;        // conv_gather: weight [large_c][small_c][taps], taps reversed
+  std::string name;   // node name in profiles
+  bool flip = false;  // conv_gather: weight [large_c][small_c][taps], taps reversed
 };
 
 // Options for a launch of a layer whose params carry a GemmVariant `variant`.
@@ -60,7 +59,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
 void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,
                       rt::BufferView grad, const ConvOptions& o);
 // db (+)= sum over batch and positions of dy, dy being [batch][channels][positions].
-void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions,
-               rt::BufferView dy, rt::BufferView db, bool accumulate, std::string name);
+void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions, rt::BufferView dy,
+               rt::BufferView db, bool accumulate, std::string name);
 
 }  // namespace ptn::nn

@@ -85,9 +85,8 @@ void conv_transpose3d_backward_data(rt::Graph& g, const TensorView& dy, const Te
   conv_gather(g, geo, w.view, dy.view, {}, dx.view, conv_options(p, "conv_transpose3d_backward_data"));
 }
 
-void conv_transpose3d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy,
-                                      const TensorView& dw, const TensorView& db,
-                                      const ConvTranspose3dParams& p, bool accumulate) {
+void conv_transpose3d_backward_weight(rt::Graph& g, const TensorView& x, const TensorView& dy, const TensorView& dw,
+                                      const TensorView& db, const ConvTranspose3dParams& p, bool accumulate) {
   const ConvGeometry geo = geometry(x.shape, dw.shape, p);
   check_shape("conv_transpose3d_backward_weight", "dy", dy, conv_transpose3d_output_shape(x.shape, dw.shape, p));
   check_shape("conv_transpose3d_backward_weight", "dweight", dw, dw.shape);

@@ -36,8 +36,8 @@ void iou(rt::Graph& graph, const TensorView& pred, const TensorView& truth, cons
                  {4.0 * pred.numel(), 8.0 * pred.numel() + 12.0 * instances});
 }
 
-void iou_reference(std::span<const float> pred, std::span<const float> truth, std::uint32_t instances,
-                   float threshold, std::span<double> iou, std::span<std::uint32_t> counts) {
+void iou_reference(std::span<const float> pred, std::span<const float> truth, std::uint32_t instances, float threshold,
+                   std::span<double> iou, std::span<std::uint32_t> counts) {
   const std::size_t size = pred.size() / instances;
   for (std::uint32_t n = 0; n < instances; ++n) {
     std::uint32_t a = 0, u = 0;

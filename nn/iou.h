@@ -18,7 +18,7 @@ void iou(rt::Graph& graph, const TensorView& pred, const TensorView& truth, cons
          rt::BufferView counts, float threshold = 0.5f);
 
 // CPU reference: writes iou (N values, in double) and counts (2N) from the same rule.
-void iou_reference(std::span<const float> pred, std::span<const float> truth, std::uint32_t instances,
-                   float threshold, std::span<double> iou, std::span<std::uint32_t> counts);
+void iou_reference(std::span<const float> pred, std::span<const float> truth, std::uint32_t instances, float threshold,
+                   std::span<double> iou, std::span<std::uint32_t> counts);
 
 }  // namespace ptn::nn

@@ -26,7 +26,8 @@ std::vector<double> wide(const std::vector<float>& v) { return {v.begin(), v.end
 struct Input {
   Tensor tensor;
   std::vector<float> host;
-  Input(rt::Context& ctx, Shape shape, std::uint32_t seed) : tensor(ctx, shape, "check input"), host(random_floats(numel(shape), seed)) {
+  Input(rt::Context& ctx, Shape shape, std::uint32_t seed)
+      : tensor(ctx, shape, "check input"), host(random_floats(numel(shape), seed)) {
     ctx.upload(tensor.buffer(), host);
   }
 };
@@ -52,11 +53,17 @@ void check_conv2d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
   conv2d_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
   out.push_back({"conv2d_forward", variant_name(v),
-                 relative_l2_error(ctx.download<float>(y.buffer()), conv2d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(y.buffer()),
+                                   conv2d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)),
+                 kTolerance});
   out.push_back({"conv2d_backward_data", variant_name(v),
-                 relative_l2_error(ctx.download<float>(dx.buffer()), conv2d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dx.buffer()),
+                                   conv2d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)),
+                 kTolerance});
   out.push_back({"conv2d_backward_weight", variant_name(v),
-                 relative_l2_error(ctx.download<float>(dw.buffer()), conv2d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dw.buffer()),
+                                   conv2d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)),
+                 kTolerance});
 }
 
 void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
@@ -75,15 +82,19 @@ void check_conv_transpose3d(rt::Context& ctx, GemmVariant v, std::vector<KernelC
   conv_transpose3d_backward_data(g, dy.tensor, w.tensor, dx, p);
   conv_transpose3d_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
-  out.push_back({"conv_transpose3d_forward", variant_name(v),
-                 relative_l2_error(ctx.download<float>(y.buffer()),
-                        conv_transpose3d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)), kTolerance});
+  out.push_back(
+      {"conv_transpose3d_forward", variant_name(v),
+       relative_l2_error(ctx.download<float>(y.buffer()),
+                         conv_transpose3d_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p)),
+       kTolerance});
   out.push_back({"conv_transpose3d_backward_data", variant_name(v),
                  relative_l2_error(ctx.download<float>(dx.buffer()),
-                        conv_transpose3d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)), kTolerance});
+                                   conv_transpose3d_backward_data_reference(wide(dy.host), xs, wide(w.host), ws, p)),
+                 kTolerance});
   out.push_back({"conv_transpose3d_backward_weight", variant_name(v),
                  relative_l2_error(ctx.download<float>(dw.buffer()),
-                        conv_transpose3d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)), kTolerance});
+                                   conv_transpose3d_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws, p)),
+                 kTolerance});
 }
 
 void check_linear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out) {
@@ -96,12 +107,19 @@ void check_linear(rt::Context& ctx, GemmVariant v, std::vector<KernelCheck>& out
   linear_backward_data(g, dy.tensor, w.tensor, dx, p);
   linear_backward_weight(g, x.tensor, dy.tensor, dw, {}, p);
   g.run();
-  out.push_back({"linear_forward", variant_name(v),
-                 relative_l2_error(ctx.download<float>(y.buffer()), linear_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p.activation)), kTolerance});
+  out.push_back(
+      {"linear_forward", variant_name(v),
+       relative_l2_error(ctx.download<float>(y.buffer()),
+                         linear_forward_reference(wide(x.host), xs, wide(w.host), ws, wide(b.host), p.activation)),
+       kTolerance});
   out.push_back({"linear_backward_data", variant_name(v),
-                 relative_l2_error(ctx.download<float>(dx.buffer()), linear_backward_data_reference(wide(dy.host), xs, wide(w.host), ws)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dx.buffer()),
+                                   linear_backward_data_reference(wide(dy.host), xs, wide(w.host), ws)),
+                 kTolerance});
   out.push_back({"linear_backward_weight", variant_name(v),
-                 relative_l2_error(ctx.download<float>(dw.buffer()), linear_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws)), kTolerance});
+                 relative_l2_error(ctx.download<float>(dw.buffer()),
+                                   linear_backward_weight_reference(wide(x.host), xs, wide(dy.host), ws)),
+                 kTolerance});
 }
 
 // bilinear (outer_product, then linear's GEMM) with relu, all four gradients.
@@ -137,7 +155,8 @@ void check_elementwise(rt::Context& ctx, std::vector<KernelCheck>& out) {
   std::vector<float> want(y.host);
   axpy_reference(0.5f, x.host, want);
   out.push_back({"axpy", "", relative_l2_error(ctx.download<float>(y.tensor.buffer()), wide(want)), 1e-7});
-  out.push_back({"reduce_sum", "", relative_l2_error(ctx.download<float>(sum), {reduce_sum_reference(want)}), kTolerance});
+  out.push_back(
+      {"reduce_sum", "", relative_l2_error(ctx.download<float>(sum), {reduce_sum_reference(want)}), kTolerance});
 }
 
 // Projection of a smooth positive volume (away from ties) through 5 views.
@@ -161,11 +180,13 @@ void check_projection(rt::Context& ctx, std::vector<KernelCheck>& out) {
   perspective_projection_backward(g, gs.tensor, argmax, tc, grid, scratch, tg);
   g.run();
   const auto ref = perspective_projection_forward_reference(wide(volume), vs, wide(cameras), 5, grid);
-  out.push_back({"perspective_projection_forward", "", relative_l2_error(ctx.download<float>(ts.buffer()), ref.silhouettes), 1e-5});
-  out.push_back({"perspective_projection_backward", "",
-                 relative_l2_error(ctx.download<float>(tg.buffer()),
-                        perspective_projection_backward_reference(wide(gs.host), ref.argmax, wide(cameras), 5, grid, vs)),
-                 1e-5});
+  out.push_back({"perspective_projection_forward", "",
+                 relative_l2_error(ctx.download<float>(ts.buffer()), ref.silhouettes), 1e-5});
+  out.push_back(
+      {"perspective_projection_backward", "",
+       relative_l2_error(ctx.download<float>(tg.buffer()), perspective_projection_backward_reference(
+                                                               wide(gs.host), ref.argmax, wide(cameras), 5, grid, vs)),
+       1e-5});
 }
 
 void check_losses(rt::Context& ctx, std::vector<KernelCheck>& out) {
@@ -193,7 +214,8 @@ void check_losses(rt::Context& ctx, std::vector<KernelCheck>& out) {
 void check_optimizer_and_metrics(rt::Context& ctx, std::vector<KernelCheck>& out) {
   const std::uint32_t n = 1001;
   Input param(ctx, {n}, 20), grad(ctx, {n}, 21), x(ctx, {3, 5, 7, 9}, 22), truth(ctx, {3, 5, 7, 9}, 23);
-  Tensor m(ctx, {n}, "m"), v(ctx, {n}, "v"), y(ctx, {3, 5, 7, 9}, "y"), dx(ctx, {3, 5, 7, 9}, "dx"), iou_out(ctx, {3}, "iou");
+  Tensor m(ctx, {n}, "m"), v(ctx, {n}, "v"), y(ctx, {3, 5, 7, 9}, "y"), dx(ctx, {3, 5, 7, 9}, "dx"),
+      iou_out(ctx, {3}, "iou");
   ctx.upload(m.buffer(), std::vector<float>(n, 0.0f));
   ctx.upload(v.buffer(), std::vector<float>(n, 0.0f));
   rt::Buffer hyper = ctx.buffer(kAdamHyperBytes, rt::MemoryKind::Device, "hyper");
@@ -228,7 +250,8 @@ void check_upsample_and_concat(rt::Context& ctx, bool vec4, std::vector<KernelCh
   const Shape xs = vec4 ? Shape{2, 3, 4, 8} : Shape{3, 5, 7, 9}, ys = upsample_nearest2x_shape(xs);
   const std::uint32_t b = 3, a = vec4 ? 8 : 5, c = vec4 ? 4 : 7;
   Input x(ctx, xs, 24), dy(ctx, ys, 25), x1(ctx, {b, a}, 26), x2(ctx, {b, c}, 27), dc(ctx, {b, a + c}, 28);
-  Tensor y(ctx, ys, "y"), dx(ctx, xs, "dx"), cat(ctx, {b, a + c}, "cat"), d1(ctx, {b, a}, "dx1"), d2(ctx, {b, c}, "dx2");
+  Tensor y(ctx, ys, "y"), dx(ctx, xs, "dx"), cat(ctx, {b, a + c}, "cat"), d1(ctx, {b, a}, "dx1"),
+      d2(ctx, {b, c}, "dx2");
   rt::Graph g(ctx);
   upsample_nearest2x_forward(g, x.tensor, y);
   upsample_nearest2x_backward(g, dy.tensor, dx);
@@ -244,7 +267,8 @@ void check_upsample_and_concat(rt::Context& ctx, bool vec4, std::vector<KernelCh
   both.insert(both.end(), second.begin(), second.end());
   w1.insert(w1.end(), w2.begin(), w2.end());
   out.push_back({"upsample_nearest2x_forward", variant, relative_l2_error(ctx.download<float>(y.buffer()), wy), 0});
-  out.push_back({"upsample_nearest2x_backward", variant, relative_l2_error(ctx.download<float>(dx.buffer()), wdx), 1e-6});
+  out.push_back(
+      {"upsample_nearest2x_backward", variant, relative_l2_error(ctx.download<float>(dx.buffer()), wdx), 1e-6});
   out.push_back({"concat_forward", variant, relative_l2_error(ctx.download<float>(cat.buffer()), wcat), 0});
   out.push_back({"concat_backward", variant, relative_l2_error(both, w1), 0});
 }

@@ -11,9 +11,9 @@
 namespace ptn::nn {
 
 struct KernelCheck {
-  std::string kernel;    // "conv2d_backward_data", ...
-  std::string variant;   // "lanes", "tiled", or "" where there is one
-  double error = 0;      // relative L2 error against the double-precision reference
+  std::string kernel;   // "conv2d_backward_data", ...
+  std::string variant;  // "lanes", "tiled", or "" where there is one
+  double error = 0;     // relative L2 error against the double-precision reference
   double tolerance = 0;
   bool passed() const { return error <= tolerance; }
 };

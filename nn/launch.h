@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include "nn/tensor.h"
 #include "runtime/context.h"
 #include "runtime/error.h"
-#include "nn/tensor.h"
 #include "runtime/graph.h"
 
 namespace ptn::nn {
@@ -15,8 +15,8 @@ namespace ptn::nn {
 // Throws unless `view` holds at least `count` floats.
 inline void check_floats(const char* op, const char* arg, const rt::BufferView& view, std::uint64_t count) {
   if (view.size < count * sizeof(float))
-    throw rt::Error(std::string(op) + ": " + arg + " holds " + std::to_string(view.size / sizeof(float)) +
-                    " floats, " + std::to_string(count) + " needed");
+    throw rt::Error(std::string(op) + ": " + arg + " holds " + std::to_string(view.size / sizeof(float)) + " floats, " +
+                    std::to_string(count) + " needed");
 }
 
 // True when the first `bytes` of a and b are the same range or do not overlap: what a
@@ -31,7 +31,7 @@ inline rt::BufferView exact_view(const TensorView& t) { return {t.view.buffer, t
 
 // Throws unless a and b lie apart.
 inline void check_no_overlap(const char* op, const char* a_arg, const TensorView& a, const char* b_arg,
-                           const TensorView& b) {
+                             const TensorView& b) {
   if (a.view.buffer == b.view.buffer && a.view.offset < b.view.offset + b.bytes() &&
       b.view.offset < a.view.offset + a.bytes())
     throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
@@ -62,7 +62,8 @@ struct StridedGroups {
 inline StridedGroups strided_groups(const char* op, const rt::Context& context, const rt::KernelSpec& spec,
                                     std::uint64_t units) {
   const std::uint64_t wg = spec.workgroup[0];
-  const std::uint64_t groups = std::clamp<std::uint64_t>((units + wg - 1) / wg, 1, context.limits().max_workgroup_count[0]);
+  const std::uint64_t groups =
+      std::clamp<std::uint64_t>((units + wg - 1) / wg, 1, context.limits().max_workgroup_count[0]);
   check_loop(op, context, double((units + groups * wg - 1) / (groups * wg)));
   return {static_cast<std::uint32_t>(groups), static_cast<std::uint32_t>(groups * wg)};
 }

@@ -15,7 +15,8 @@ void LayerChain::add(Parameters& params, ChainLayer l) {
     case ChainLayer::Conv2d: {
       const Shape w{l.out_shape[1], l.in_shape[1], l.kernel, l.kernel};
       if (l.kernel == 0 || conv2d_output_shape(l.in_shape, w, l.conv) != l.out_shape)
-        throw rt::Error("layer chain: " + l.name + " does not map " + to_string(l.in_shape) + " to " + to_string(l.out_shape));
+        throw rt::Error("layer chain: " + l.name + " does not map " + to_string(l.in_shape) + " to " +
+                        to_string(l.out_shape));
       params.add(l.name + ".weight", w, l.in_shape[1] * l.kernel * l.kernel);
       params.add(l.name + ".bias", {l.out_shape[1]}, 0);
       break;
@@ -26,7 +27,8 @@ void LayerChain::add(Parameters& params, ChainLayer l) {
       break;
     case ChainLayer::Upsample2x:
       if (l.out_shape != upsample_nearest2x_shape(l.in_shape))
-        throw rt::Error("layer chain: " + l.name + " upsamples " + to_string(l.in_shape) + " to " + to_string(l.out_shape));
+        throw rt::Error("layer chain: " + l.name + " upsamples " + to_string(l.in_shape) + " to " +
+                        to_string(l.out_shape));
       break;
   }
   layers_.push_back(std::move(l));
@@ -57,9 +59,7 @@ void LayerChain::record_forward(rt::Graph& g, const Parameters& p, const TensorV
       case ChainLayer::Linear:
         linear_forward(g, in, p.value(l.name + ".weight"), p.value(l.name + ".bias"), y, {l.activation});
         break;
-      case ChainLayer::Upsample2x:
-        upsample_nearest2x_forward(g, in, y);
-        break;
+      case ChainLayer::Upsample2x: upsample_nearest2x_forward(g, in, y); break;
     }
   }
 }
@@ -87,9 +87,7 @@ void LayerChain::record_backward(rt::Graph& g, const Parameters& p, const Tensor
                                {Activation::None}, accumulate);
         if (wants_dx) linear_backward_data(g, dy, p.value(l.name + ".weight"), target, {Activation::None}, add);
         break;
-      case ChainLayer::Upsample2x:
-        upsample_nearest2x_backward(g, dy, target, add);
-        break;
+      case ChainLayer::Upsample2x: upsample_nearest2x_backward(g, dy, target, add); break;
     }
   }
 }
@@ -107,8 +105,9 @@ std::vector<std::vector<double>> LayerChain::forward_reference(const Parameters&
     }
     const Parameters::Entry &we = p.entry(l.name + ".weight"), &be = p.entry(l.name + ".bias");
     const std::vector<double> w = entry_slice(values, we), bias = entry_slice(values, be);
-    out.push_back(l.kind == ChainLayer::Conv2d ? conv2d_forward_reference(in, l.in_shape, w, we.shape, bias, l.conv)
-                                               : linear_forward_reference(in, l.in_shape, w, we.shape, bias, l.activation));
+    out.push_back(l.kind == ChainLayer::Conv2d
+                      ? conv2d_forward_reference(in, l.in_shape, w, we.shape, bias, l.conv)
+                      : linear_forward_reference(in, l.in_shape, w, we.shape, bias, l.activation));
   }
   return out;
 }

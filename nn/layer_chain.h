@@ -23,8 +23,8 @@ struct ChainLayer {
   std::string name;           // parameters name.weight, name.bias (none for Upsample2x)
   Shape in_shape, out_shape;  // as this layer sees them (a reshape of the previous output)
   Activation activation = Activation::None;
-  std::uint32_t kernel = 0;   // Conv2d: the square kernel's size
-  Conv2dParams conv;          // Conv2d: stride and padding
+  std::uint32_t kernel = 0;  // Conv2d: the square kernel's size
+  Conv2dParams conv;         // Conv2d: stride and padding
 };
 
 // The output and d loss / d output of every layer, for one use of a chain.
@@ -55,9 +55,9 @@ class LayerChain {
   // layer's output; backward adds the parameter gradients into `grads` and returns dx.
   std::vector<std::vector<double>> forward_reference(const Parameters& p, std::span<const double> values,
                                                      std::span<const double> x) const;
-  std::vector<double> backward_reference(const Parameters& p, std::span<const double> values,
-                                         std::span<const double> x, const std::vector<std::vector<double>>& outputs,
-                                         std::span<const double> dy, std::span<double> grads) const;
+  std::vector<double> backward_reference(const Parameters& p, std::span<const double> values, std::span<const double> x,
+                                         const std::vector<std::vector<double>>& outputs, std::span<const double> dy,
+                                         std::span<double> grads) const;
 
  private:
   TensorView in_view(std::size_t i, const TensorView& x, const ChainBuffers& b) const;

@@ -32,8 +32,8 @@ constexpr std::uint32_t kRankUpdateMaxBatch = 16;
 
 // dW (+)= dy^T x by the rank-update shader, in parts of kLinearBackwardWeightBatch batch
 // entries; false where its vec4 views do not apply (IN not a multiple of 4, unaligned views).
-bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, const TensorView& dy,
-                 const TensorView& dw, const LinearParams& p, bool accumulate) {
+bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, const TensorView& dy, const TensorView& dw,
+                 const LinearParams& p, bool accumulate) {
   if (geo.batch > kRankUpdateMaxBatch || geo.large_c % 4 != 0 || x.view.offset % 16 != 0 || dw.view.offset % 16 != 0)
     return false;
   rt::Context& ctx = g.context();
@@ -44,9 +44,9 @@ bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, con
   spec.workgroup = {cpu ? subgroup_workgroup(ctx) : std::min(64u, ctx.limits().max_workgroup_invocations), 1, 1};
   const std::uint32_t rows = cpu ? 8 : 4;
   spec.constants = {{3, rows}};
-  const rt::Kernel& k = ctx.kernel(
-      rt::fits_texel_view(ctx.limits(), x.view, 4) ? shaders::linear_backward_weight_texel4 : shaders::linear_backward_weight,
-      spec);
+  const rt::Kernel& k = ctx.kernel(rt::fits_texel_view(ctx.limits(), x.view, 4) ? shaders::linear_backward_weight_texel4
+                                                                                : shaders::linear_backward_weight,
+                                   spec);
   const std::uint32_t quads = geo.large_c / 4, row_runs = (quads + spec.workgroup[0] - 1) / spec.workgroup[0];
   const std::uint32_t runs = cpu ? std::min<std::uint32_t>(row_runs, 128) : 1;  // per workgroup
   const std::array<std::uint32_t, 3> groups{(row_runs + runs - 1) / runs, (geo.small_c + rows - 1) / rows, 1};
@@ -65,8 +65,8 @@ bool rank_update(rt::Graph& g, const ConvGeometry& geo, const TensorView& x, con
 
 }  // namespace
 
-void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias,
-                    const TensorView& y, const LinearParams& p) {
+void linear_forward(rt::Graph& g, const TensorView& x, const TensorView& w, const TensorView& bias, const TensorView& y,
+                    const LinearParams& p) {
   const ConvGeometry geo = geometry("linear_forward", x.shape, w.shape);
   check_shape("linear_forward", "x", x, x.shape);
   check_shape("linear_forward", "weight", w, w.shape);

@@ -95,10 +95,10 @@ void outer_product_backward(rt::Graph& graph, const TensorView& dz, const Tensor
   if (want1) check_grad("dx1", dx1, x1.shape);
   if (want2) check_grad("dx2", dx2, x2.shape);
   if (want1 && want2) check_no_overlap(op, "dx1", dx1, "dx2", dx2);
-  if (want1) backward_pass(graph, "outer_product_backward dx1", dz, x2, dx1, {d.rows, d.cols, d.cols, 1},
-                        accumulate.dx1, "J");
-  if (want2) backward_pass(graph, "outer_product_backward dx2", dz, x1, dx2, {d.cols, d.rows, 1, d.cols},
-                        accumulate.dx2, "I");
+  if (want1)
+    backward_pass(graph, "outer_product_backward dx1", dz, x2, dx1, {d.rows, d.cols, d.cols, 1}, accumulate.dx1, "J");
+  if (want2)
+    backward_pass(graph, "outer_product_backward dx2", dz, x1, dx2, {d.cols, d.rows, 1, d.cols}, accumulate.dx2, "I");
 }
 
 std::vector<double> outer_product_forward_reference(const std::vector<double>& x1, const std::vector<double>& x2,

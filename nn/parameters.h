@@ -16,7 +16,7 @@ namespace ptn::nn {
 class Parameters {
  public:
   struct Entry {
-    std::string name;          // "encoder.conv1.weight"
+    std::string name;  // "encoder.conv1.weight"
     Shape shape;
     std::uint64_t offset = 0;  // in floats, into the flat buffers
     std::uint32_t fan_in = 0;  // inputs feeding one output, for initialisation; 0: a bias
@@ -51,7 +51,9 @@ class Parameters {
 
  private:
   TensorView view(const Tensor& t, const Entry& e) const;
-  TensorView flat(const Tensor& t) const { return {t.buffer().view(0, size_ * sizeof(float)), {static_cast<std::uint32_t>(size_)}}; }
+  TensorView flat(const Tensor& t) const {
+    return {t.buffer().view(0, size_ * sizeof(float)), {static_cast<std::uint32_t>(size_)}};
+  }
 
   std::vector<Entry> entries_;
   std::uint64_t size_ = 0;

@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "runtime/error.h"
 #include "ptn_nn_shaders.h"
+#include "runtime/error.h"
 #include "shaders/perspective_projection_backward.h"
 #include "shaders/perspective_projection_forward.h"
 

@@ -45,10 +45,11 @@ PretrainStep::PretrainStep(rt::Context& context, RotatorModel& model, const Pret
     target_masks_.emplace_back(context, model.mask(k).shape(), s + " target mask");
   }
   for (std::uint32_t k = 0; k < K; ++k) {
-    volume_loss(graph_, model.image(k), target_images_[k], model.image_grad(k), losses_.view(2 * k * kSlot, sizeof(float)),
-                {mse_weight(model.image(k), config.image_weight), false});
+    volume_loss(graph_, model.image(k), target_images_[k], model.image_grad(k),
+                losses_.view(2 * k * kSlot, sizeof(float)), {mse_weight(model.image(k), config.image_weight), false});
     volume_loss(graph_, model.mask(k), target_masks_[k], model.mask_grad(k),
-                losses_.view((2 * k + 1) * kSlot, sizeof(float)), {mse_weight(model.mask(k), config.mask_weight), false});
+                losses_.view((2 * k + 1) * kSlot, sizeof(float)),
+                {mse_weight(model.mask(k), config.mask_weight), false});
   }
   model.record_backward(graph_);
   const Parameters& p = model.parameters();
@@ -61,8 +62,8 @@ PretrainLosses PretrainStep::run(std::uint32_t step, const PretrainBatch& batch)
   const std::uint64_t per_image = model_.image(0).numel(), per_mask = model_.mask(0).numel();
   auto check = [](const char* what, std::span<const float> data, std::uint64_t want) {
     if (data.size() != want)
-      throw rt::Error(std::string("PretrainStep::run: ") + what + " hold " + std::to_string(data.size()) +
-                      " floats, " + std::to_string(want) + " expected");
+      throw rt::Error(std::string("PretrainStep::run: ") + what + " hold " + std::to_string(data.size()) + " floats, " +
+                      std::to_string(want) + " expected");
   };
   check("images", batch.images, model_.input().numel());
   check("actions", batch.actions, K * per_action);

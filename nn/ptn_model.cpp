@@ -8,7 +8,6 @@ namespace {
 
 bool is_encoder(const std::string& name) { return name.rfind("encoder.", 0) == 0; }
 
-
 }  // namespace
 
 void ModelConfig::validate() const {
@@ -22,7 +21,8 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
   const std::uint32_t B = config.batch, f = config.f_dim;
   const Conv2dParams enc{{2, 2}, {2, 2}};
   // Encoder: 64 -> 32 -> 16 -> 8, then three fully connected layers.
-  add_layer({Layer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, enc, {}}, {f, 3, 5, 5}, 3 * 25);
+  add_layer({Layer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, enc, {}}, {f, 3, 5, 5},
+            3 * 25);
   add_layer({Layer::Conv2d, "encoder.conv2", {B, f, 32, 32}, {B, 2 * f, 16, 16}, Activation::Relu, enc, {}},
             {2 * f, f, 5, 5}, f * 25);
   add_layer({Layer::Conv2d, "encoder.conv3", {B, 2 * f, 16, 16}, {B, 4 * f, 8, 8}, Activation::Relu, enc, {}},
@@ -39,11 +39,12 @@ PtnModel::PtnModel(rt::Context& context, const ModelConfig& config) : config_(co
   const ConvTranspose3dParams d3{{2, 2, 2}, {1, 1, 1}, {0, 0, 0}};
   add_layer({Layer::ConvTranspose3d, "decoder.deconv1", {B, c0, 3, 3, 3}, {B, c1, 6, 6, 6}, Activation::Relu, {}, d1},
             {c0, c1, 4, 4, 4}, c0 * 64);
-  add_layer({Layer::ConvTranspose3d, "decoder.deconv2", {B, c1, 6, 6, 6}, {B, c2, 15, 15, 15}, Activation::Relu, {}, d2},
-            {c1, c2, 5, 5, 5}, c1 * 125 / 8);
-  add_layer({Layer::ConvTranspose3d, "decoder.deconv3", {B, c2, 15, 15, 15}, {B, 1, 32, 32, 32}, Activation::Sigmoid, {},
-             d3},
-            {c2, 1, 6, 6, 6}, c2 * 216 / 8);
+  add_layer(
+      {Layer::ConvTranspose3d, "decoder.deconv2", {B, c1, 6, 6, 6}, {B, c2, 15, 15, 15}, Activation::Relu, {}, d2},
+      {c1, c2, 5, 5, 5}, c1 * 125 / 8);
+  add_layer(
+      {Layer::ConvTranspose3d, "decoder.deconv3", {B, c2, 15, 15, 15}, {B, 1, 32, 32, 32}, Activation::Sigmoid, {}, d3},
+      {c2, 1, 6, 6, 6}, c2 * 216 / 8);
   params_.allocate(context);
   context.upload(params_.all_values().view, params_.initial_values(1));
 
@@ -158,7 +159,8 @@ std::vector<double> PtnModel::backward_reference(std::span<const double> values,
     switch (l.kind) {
       case Layer::Conv2d:
         dw = conv2d_backward_weight_reference(x, l.in_shape, dy, we.shape, l.conv);
-        if (needs_input_grad(i, train_encoder)) dx = conv2d_backward_data_reference(dy, l.in_shape, w, we.shape, l.conv);
+        if (needs_input_grad(i, train_encoder))
+          dx = conv2d_backward_data_reference(dy, l.in_shape, w, we.shape, l.conv);
         break;
       case Layer::Linear:
         dw = linear_backward_weight_reference(x, l.in_shape, dy, we.shape);

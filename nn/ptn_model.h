@@ -74,7 +74,7 @@ class PtnModel {
   // One layer: y = act(op(x, weight) + bias), x the previous layer's output (or the input).
   struct Layer {
     enum Kind { Conv2d, Linear, ConvTranspose3d } kind;
-    std::string name;  // "encoder.conv1": parameters name.weight and name.bias
+    std::string name;           // "encoder.conv1": parameters name.weight and name.bias
     Shape in_shape, out_shape;  // as this layer sees them (a reshape of the previous output)
     Activation activation;
     Conv2dParams conv;

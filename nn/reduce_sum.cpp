@@ -63,8 +63,8 @@ void reduce_sum(rt::Graph& graph, rt::BufferView x, std::uint32_t count, rt::Buf
   std::uint64_t offset = scratch.offset;
   for (std::uint32_t partials : pass_sizes(count, group_span(k.spec()))) {
     const rt::BufferView dst{scratch.buffer, offset, partials * sizeof(float)};
-    graph.dispatch(k, {partials, 1, 1}, {rt::in(src), rt::out(dst)}, shader::ReduceSumPush{n},
-                   {double(n), 4.0 * n}, "reduce_sum");
+    graph.dispatch(k, {partials, 1, 1}, {rt::in(src), rt::out(dst)}, shader::ReduceSumPush{n}, {double(n), 4.0 * n},
+                   "reduce_sum");
     offset += align_floats(partials, context.limits().min_storage_buffer_offset_alignment) * sizeof(float);
     src = dst;
     n = partials;

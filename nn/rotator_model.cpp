@@ -22,8 +22,13 @@ void add_drawing(LayerChain& chain, Parameters& p, const std::string& name, std:
   for (std::uint32_t i = 0; i < 3; ++i, size *= 2) {
     const Shape in{batch, channels[i], size, size}, up{batch, channels[i], 2 * size, 2 * size};
     chain.add(p, {ChainLayer::Upsample2x, name + ".up" + std::to_string(i + 1), in, up, Activation::None, 0, {}});
-    chain.add(p, {ChainLayer::Conv2d, name + ".conv" + std::to_string(i + 1), up,
-                  {batch, channels[i + 1], 2 * size, 2 * size}, i == 2 ? last : Activation::Relu, 5, {{1, 1}, {2, 2}}});
+    chain.add(p, {ChainLayer::Conv2d,
+                  name + ".conv" + std::to_string(i + 1),
+                  up,
+                  {batch, channels[i + 1], 2 * size, 2 * size},
+                  i == 2 ? last : Activation::Relu,
+                  5,
+                  {{1, 1}, {2, 2}}});
   }
 }
 
@@ -42,8 +47,10 @@ RotatorModel::RotatorModel(rt::Context& context, const RotatorConfig& config) : 
   // The trunk and identity head are PtnModel's encoder, layer for layer.
   const Conv2dParams enc{{2, 2}, {2, 2}};
   trunk_.add(params_, {ChainLayer::Conv2d, "encoder.conv1", {B, 3, 64, 64}, {B, f, 32, 32}, Activation::Relu, 5, enc});
-  trunk_.add(params_, {ChainLayer::Conv2d, "encoder.conv2", {B, f, 32, 32}, {B, 2 * f, 16, 16}, Activation::Relu, 5, enc});
-  trunk_.add(params_, {ChainLayer::Conv2d, "encoder.conv3", {B, 2 * f, 16, 16}, {B, 4 * f, 8, 8}, Activation::Relu, 5, enc});
+  trunk_.add(params_,
+             {ChainLayer::Conv2d, "encoder.conv2", {B, f, 32, 32}, {B, 2 * f, 16, 16}, Activation::Relu, 5, enc});
+  trunk_.add(params_,
+             {ChainLayer::Conv2d, "encoder.conv3", {B, 2 * f, 16, 16}, {B, 4 * f, 8, 8}, Activation::Relu, 5, enc});
   trunk_.add(params_, linear("encoder.fc1", B, flat, fc));
   trunk_.add(params_, linear("encoder.fc2", B, fc, fc));
   identity_.add(params_, linear("encoder.identity", B, fc, z));
@@ -129,8 +136,8 @@ RotatorReference RotatorModel::forward_reference(std::span<const double> values,
   r.viewpoint = viewpoint_.forward_reference(p, values, r.trunk.back());
   r.h.push_back(r.viewpoint.back());
   for (std::uint32_t k = 0; k < config_.steps; ++k) {
-    r.h.push_back(bilinear_forward_reference(r.h.back(), action_reference(actions, k), entry_slice(values, we), we.shape,
-                                             entry_slice(values, be), Activation::Relu));
+    r.h.push_back(bilinear_forward_reference(r.h.back(), action_reference(actions, k), entry_slice(values, we),
+                                             we.shape, entry_slice(values, be), Activation::Relu));
     std::vector<double> c(r.identity.back().size() + r.h.back().size());
     concat_forward_reference(r.identity.back(), r.h.back(), B, c);
     r.concat.push_back(std::move(c));

@@ -34,9 +34,9 @@ inline constexpr std::uint32_t kActions = 3;  // one-hot: turn by -15 degrees, n
 
 // Everything the CPU reference computes, for its backward.
 struct RotatorReference {
-  std::vector<std::vector<double>> trunk, identity, viewpoint;     // each chain's layer outputs
-  std::vector<std::vector<double>> h;                              // h_0 .. h_K
-  std::vector<std::vector<double>> concat;                         // [identity | h_k], k = 1 .. K
+  std::vector<std::vector<double>> trunk, identity, viewpoint;       // each chain's layer outputs
+  std::vector<std::vector<double>> h;                                // h_0 .. h_K
+  std::vector<std::vector<double>> concat;                           // [identity | h_k], k = 1 .. K
   std::vector<std::vector<std::vector<double>>> mixer, image, mask;  // per step k = 1 .. K
 };
 

@@ -40,15 +40,18 @@ std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std:
   std::vector<StreamLaunch> launches;
   if (cpu) {
     body = chunk_floats(count * sizeof(float), ca);
-    const std::uint64_t most = chunk_floats(
-        std::min<std::uint64_t>({l.max_storage_buffer_range, std::uint64_t{16} * l.max_texel_buffer_elements, 32 * groups}), ca);
+    const std::uint64_t most =
+        chunk_floats(std::min<std::uint64_t>(
+                         {l.max_storage_buffer_range, std::uint64_t{16} * l.max_texel_buffer_elements, 32 * groups}),
+                     ca);
     if (most == 0) body = 0;
     for (std::uint64_t first = 0; first < body; first += most)
       launches.push_back({true, first, static_cast<std::uint32_t>(std::min(most, body - first))});
   }
   const std::uint64_t most =
       chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range, 16ull * groups), storage_alignment(l));
-  if (most == 0 && body < count) throw rt::Error("stream kernel: the device's workgroup count leaves no room for a launch");
+  if (most == 0 && body < count)
+    throw rt::Error("stream kernel: the device's workgroup count leaves no room for a launch");
   for (std::uint64_t first = body; first < count; first += most)
     launches.push_back({false, first, static_cast<std::uint32_t>(std::min(most, count - first))});
   return launches;

@@ -17,12 +17,14 @@ std::string to_string(const Shape& shape) {
 }
 
 Tensor::Tensor(rt::Context& context, Shape shape, std::string name)
-    : shape_(std::move(shape)), buffer_(context, std::max<std::uint64_t>(1, nn::numel(shape_)) * sizeof(float),
-                                        rt::MemoryKind::Device, std::move(name)) {}
+    : shape_(std::move(shape)),
+      buffer_(context, std::max<std::uint64_t>(1, nn::numel(shape_)) * sizeof(float), rt::MemoryKind::Device,
+              std::move(name)) {}
 
 void check_shape(const char* op, const char* arg, const TensorView& t, const Shape& want) {
   if (t.shape != want)
-    throw rt::Error(std::string(op) + ": " + arg + " has shape " + to_string(t.shape) + ", expected " + to_string(want));
+    throw rt::Error(std::string(op) + ": " + arg + " has shape " + to_string(t.shape) + ", expected " +
+                    to_string(want));
   if (t.view.size < t.bytes())
     throw rt::Error(std::string(op) + ": " + arg + " of shape " + to_string(t.shape) + " needs " +
                     std::to_string(t.bytes()) + " bytes, its view has " + std::to_string(t.view.size));

@@ -49,7 +49,8 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
   if (config.project_masks) {
     all_cameras_ = Tensor(context, {B, V, 4, 4}, "all cameras");
     context.upload(all_cameras_.buffer(), projection_cameras(config.camera, config.stored_views, B));
-    truth_argmax_ = context.buffer(numel(masks_.shape()) * sizeof(std::uint32_t), rt::MemoryKind::Device, "target argmax");
+    truth_argmax_ =
+        context.buffer(numel(masks_.shape()) * sizeof(std::uint32_t), rt::MemoryKind::Device, "target argmax");
   }
   if (config.lambda_proj == 0 && config.lambda_vol == 0) throw rt::Error("both loss weights are zero");
 
@@ -69,7 +70,8 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
     have_grad = true;
   }
   if (config.lambda_vol != 0)
-    volume_loss(graph_, model.volume(), volumes_, dvolume, losses_.view(kLossStride, sizeof(float)), {config.lambda_vol, have_grad});
+    volume_loss(graph_, model.volume(), volumes_, dvolume, losses_.view(kLossStride, sizeof(float)),
+                {config.lambda_vol, have_grad});
   // backward, update
   model.record_backward(graph_, config.train_encoder);
   if (config.update) {
@@ -102,9 +104,10 @@ TrainStep::Feed& TrainStep::feed(int i) {
   g.copy(f->images.view(), images().buffer(), "images in");
   g.copy(f->volumes.view(), volumes_.buffer(), "volumes in");
   if (config_.project_masks)
-    perspective_projection_forward(g, volumes_, all_cameras_,
-                                   sampling_grid(config_.camera, config_.depth_samples, config_.mask_size, config_.mask_size),
-                                   masks_, truth_argmax_);
+    perspective_projection_forward(
+        g, volumes_, all_cameras_,
+        sampling_grid(config_.camera, config_.depth_samples, config_.mask_size, config_.mask_size), masks_,
+        truth_argmax_);
   else
     g.copy(f->masks.view(), masks_.buffer(), "masks in");
   g.copy(f->hyper.view(), hyper_.view(), "adam hyperparameters in");
@@ -115,8 +118,8 @@ TrainStep::Feed& TrainStep::feed(int i) {
 void TrainStep::submit(std::uint32_t step, const StepBatch& batch) {
   auto check = [](const char* what, std::span<const float> data, const Tensor& t) {
     if (data.size() != t.numel())
-      throw rt::Error(std::string("TrainStep::submit: ") + what + " hold " + std::to_string(data.size()) +
-                      " floats, " + std::to_string(t.numel()) + " expected");
+      throw rt::Error(std::string("TrainStep::submit: ") + what + " hold " + std::to_string(data.size()) + " floats, " +
+                      std::to_string(t.numel()) + " expected");
   };
   check("images", batch.images, images());
   check("masks", batch.masks, masks_);

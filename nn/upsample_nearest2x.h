@@ -18,8 +18,7 @@ void upsample_nearest2x_forward(rt::Graph& graph, const TensorView& x, const Ten
 
 // Adds a launch writing dx (+)= the sum of dy over the 2x2 block each x was copied to;
 // dx is [B, C, H, W], dy [B, C, 2H, 2W], disjoint.
-void upsample_nearest2x_backward(rt::Graph& graph, const TensorView& dy, const TensorView& dx,
-                                 bool accumulate = false);
+void upsample_nearest2x_backward(rt::Graph& graph, const TensorView& dy, const TensorView& dx, bool accumulate = false);
 
 // CPU references in double; xs is x's shape, y and dy have upsample_nearest2x_shape(xs).
 void upsample_nearest2x_forward_reference(std::span<const double> x, const Shape& xs, std::span<double> y);

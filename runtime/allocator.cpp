@@ -41,12 +41,8 @@ bool Allocator::device_memory_is_mapped() const { return uma_; }
 std::uint32_t Allocator::pick_type(std::uint32_t type_bits, MemoryKind kind) const {
   VkMemoryPropertyFlags required = 0, preferred = 0;
   switch (kind) {
-    case MemoryKind::Device:
-      preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | (uma_ ? kHost : 0);
-      break;
-    case MemoryKind::Upload:
-      required = kHost;
-      break;
+    case MemoryKind::Device: preferred = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | (uma_ ? kHost : 0); break;
+    case MemoryKind::Upload: required = kHost; break;
     case MemoryKind::Readback:
       required = kHost;
       preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;

@@ -30,8 +30,8 @@ struct Allocation {
 };
 
 struct MemoryUsage {
-  std::uint64_t in_use = 0;     // bytes handed out to buffers
-  std::uint64_t reserved = 0;   // bytes in VkDeviceMemory blocks
+  std::uint64_t in_use = 0;       // bytes handed out to buffers
+  std::uint64_t reserved = 0;     // bytes in VkDeviceMemory blocks
   std::uint32_t allocations = 0;  // live vkAllocateMemory allocations
 };
 

@@ -65,7 +65,8 @@ Context::Context(ContextOptions options) {
   if (pipeline_cache_path_.empty())
     if (const char* env = std::getenv("PTN_PIPELINE_CACHE")) pipeline_cache_path_ = env;
   // The driver checks the cache header (vendor, device, UUID) and ignores data from elsewhere.
-  const std::vector<char> initial = pipeline_cache_path_.empty() ? std::vector<char>{} : read_file(pipeline_cache_path_);
+  const std::vector<char> initial =
+      pipeline_cache_path_.empty() ? std::vector<char>{} : read_file(pipeline_cache_path_);
   VkPipelineCacheCreateInfo cache_info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
   cache_info.initialDataSize = initial.size();
   cache_info.pInitialData = initial.data();
@@ -101,7 +102,8 @@ void Context::save_pipeline_cache() {
   out.close();
   std::error_code ec;
   if (out) std::filesystem::rename(tmp, pipeline_cache_path_, ec);
-  if (!out || ec) std::fprintf(stderr, "warning: could not save the pipeline cache to %s\n", pipeline_cache_path_.c_str());
+  if (!out || ec)
+    std::fprintf(stderr, "warning: could not save the pipeline cache to %s\n", pipeline_cache_path_.c_str());
 }
 
 void Context::throw_size_mismatch(BufferView dst, std::size_t bytes) {

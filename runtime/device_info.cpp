@@ -72,8 +72,8 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   info.driver = has_driver ? std::string(driver.driverName) + " (" + driver.driverInfo + ")"
                            : "driver version " + std::to_string(base.driverVersion);
   // llvmpipe's gallivm ends any shader loop after 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS).
-  const bool llvmpipe = (has_driver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) ||
-                        info.name.find("llvmpipe") != std::string::npos;
+  const bool llvmpipe =
+      (has_driver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) || info.name.find("llvmpipe") != std::string::npos;
 
   const VkPhysicalDeviceLimits& l = base.limits;
   Limits& lim = info.limits;
@@ -146,7 +146,8 @@ std::string describe(const DeviceInfo& info) {
   for (const auto& h : info.heaps)
     s << " " << format_bytes(static_cast<double>(h.size)) << (h.device_local ? " device-local" : " host");
   s << ", at most " << l.max_memory_allocation_count << " allocations";
-  if (l.max_loop_iterations != UINT32_MAX) s << "\n   shader loops end after " << l.max_loop_iterations << " iterations";
+  if (l.max_loop_iterations != UINT32_MAX)
+    s << "\n   shader loops end after " << l.max_loop_iterations << " iterations";
   return s.str();
 }
 

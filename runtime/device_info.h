@@ -16,20 +16,20 @@ struct MemoryHeapInfo {
 };
 
 struct DeviceInfo {
-  std::uint32_t index = 0;              // position in the instance's enumeration
+  std::uint32_t index = 0;  // position in the instance's enumeration
   VkPhysicalDevice handle = VK_NULL_HANDLE;
   std::string name;
-  std::string type;                     // "discrete GPU", "integrated GPU", "CPU", ...
-  std::string driver;                   // driver name and version string
+  std::string type;    // "discrete GPU", "integrated GPU", "CPU", ...
+  std::string driver;  // driver name and version string
   std::uint32_t api_version = 0;
   std::uint32_t compute_queue_family = UINT32_MAX;
   std::uint32_t timestamp_valid_bits = 0;  // 0: the compute queue cannot time nodes
   float timestamp_period_ns = 0.0f;
-  bool subgroup_arithmetic = false;     // compute stage supports subgroupAdd and friends
-  bool subgroup_shuffle = false;        // compute stage supports subgroupShuffle
+  bool subgroup_arithmetic = false;  // compute stage supports subgroupAdd and friends
+  bool subgroup_shuffle = false;     // compute stage supports subgroupShuffle
   bool subgroup_size_control = false;
-  bool shader_int64 = false;            // 64-bit integers in shaders (enabled when present)
-  bool portability_subset = false;      // VK_KHR_portability_subset (MoltenVK) must be enabled
+  bool shader_int64 = false;        // 64-bit integers in shaders (enabled when present)
+  bool portability_subset = false;  // VK_KHR_portability_subset (MoltenVK) must be enabled
   Limits limits;
   std::vector<MemoryHeapInfo> heaps;
 };

@@ -15,9 +15,9 @@ std::vector<DispatchPart> split_dispatch(const std::array<std::uint32_t, 3>& gro
   for (std::uint32_t z = 0; z < groups[2]; z += std::min(max[2], groups[2] - z))
     for (std::uint32_t y = 0; y < groups[1]; y += std::min(max[1], groups[1] - y))
       for (std::uint32_t x = 0; x < groups[0]; x += std::min(max[0], groups[0] - x))
-        parts.push_back({{x, y, z},
-                         {std::min(max[0], groups[0] - x), std::min(max[1], groups[1] - y),
-                          std::min(max[2], groups[2] - z)}});
+        parts.push_back(
+            {{x, y, z},
+             {std::min(max[0], groups[0] - x), std::min(max[1], groups[1] - y), std::min(max[2], groups[2] - z)}});
   return parts;
 }
 

@@ -7,8 +7,7 @@ namespace ptn::rt {
 const char* result_name(VkResult result) {
   switch (result) {
 #define PTN_RESULT(r) \
-  case r:             \
-    return #r;
+  case r: return #r;
     PTN_RESULT(VK_SUCCESS)
     PTN_RESULT(VK_NOT_READY)
     PTN_RESULT(VK_TIMEOUT)
@@ -30,8 +29,7 @@ const char* result_name(VkResult result) {
     PTN_RESULT(VK_ERROR_FRAGMENTATION)
     PTN_RESULT(VK_ERROR_UNKNOWN)
 #undef PTN_RESULT
-    default:
-      return "VK_ERROR_(unrecognised)";
+    default: return "VK_ERROR_(unrecognised)";
   }
 }
 
@@ -46,8 +44,7 @@ void check(VkResult result, const std::string& what) {
       throw OutOfMemoryError(msg + " (use a smaller batch or model, or another device)");
     case VK_ERROR_INCOMPATIBLE_DRIVER:
       throw Error(msg + " (no driver supports Vulkan 1.1; install mesa-vulkan-drivers or your GPU's driver)");
-    default:
-      throw Error(msg);
+    default: throw Error(msg);
   }
 }
 

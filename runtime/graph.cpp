@@ -16,9 +16,7 @@ VkPipelineStageFlags stage_of(bool dispatch) {
   return dispatch ? VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT : VK_PIPELINE_STAGE_TRANSFER_BIT;
 }
 
-const char* access_name(Access a) {
-  return a == Access::Read ? "in()" : a == Access::Write ? "out()" : "inout()";
-}
+const char* access_name(Access a) { return a == Access::Read ? "in()" : a == Access::Write ? "out()" : "inout()"; }
 
 }  // namespace
 
@@ -98,7 +96,9 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
     const bool ok = declared == Access::ReadWrite ? writes(a.access) : a.access == declared;
     if (!ok)
       throw Error(where + ": passed as " + access_name(a.access) + " but the shader declares it " +
-                  (declared == Access::Read ? "readonly" : declared == Access::Write ? "writeonly" : "read-write"));
+                  (declared == Access::Read    ? "readonly"
+                   : declared == Access::Write ? "writeonly"
+                                               : "read-write"));
     if (b.texel_floats) {
       check_texel_view(limits, where, a.view, b.texel_floats);
       continue;
@@ -181,8 +181,7 @@ void Graph::record() {
     all_stages |= stage_of(n.kind == Kind::Dispatch);
     if (n.kind != Kind::Dispatch) continue;
     ++sets;
-    for (const auto& b : n.kernel->interface().bindings)
-      ++(b.texel_floats ? texel : b.uniform ? uniform : storage);
+    for (const auto& b : n.kernel->interface().bindings) ++(b.texel_floats ? texel : b.uniform ? uniform : storage);
   }
   std::vector<VkDescriptorSet> descriptor_sets;
   if (sets) {
@@ -307,8 +306,7 @@ void Graph::record_node(VkCommandBuffer cmd, const Node& n, VkDescriptorSet set)
       vkCmdFillBuffer(cmd, t.buffer->handle(), t.offset, t.size, n.fill_word);
       return;
     }
-    case Kind::Dispatch:
-      break;
+    case Kind::Dispatch: break;
   }
   const Kernel& k = *n.kernel;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, k.pipeline());

@@ -68,7 +68,9 @@ Instance::Instance(InstanceOptions options)
 
   std::vector<const char*> extensions, layers;
   const auto available = instance_extensions();
-  auto available_ext = [&](const char* e) { return std::find(available.begin(), available.end(), e) != available.end(); };
+  auto available_ext = [&](const char* e) {
+    return std::find(available.begin(), available.end(), e) != available.end();
+  };
   VkInstanceCreateFlags flags = 0;
   if (available_ext(kPortabilityEnumeration)) {  // lists MoltenVK and other non-conformant drivers
     extensions.push_back(kPortabilityEnumeration);
@@ -125,8 +127,7 @@ Instance::Instance(InstanceOptions options)
             "vkCreateDebugUtilsMessengerEXT");
     std::uint32_t n = 0;
     const VkResult r = vkEnumeratePhysicalDevices(instance_, &n, nullptr);
-    if (r == VK_ERROR_INITIALIZATION_FAILED || (r == VK_SUCCESS && n == 0))
-      throw Error(kNoDevice);
+    if (r == VK_ERROR_INITIALIZATION_FAILED || (r == VK_SUCCESS && n == 0)) throw Error(kNoDevice);
     check(r, "vkEnumeratePhysicalDevices");
     std::vector<VkPhysicalDevice> handles(n);
     check(vkEnumeratePhysicalDevices(instance_, &n, handles.data()), "vkEnumeratePhysicalDevices");

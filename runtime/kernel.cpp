@@ -1,6 +1,5 @@
 #include "runtime/kernel.h"
 
-
 #include "runtime/context.h"
 #include "runtime/error.h"
 
@@ -8,7 +7,8 @@ namespace ptn::rt {
 
 VkDescriptorType descriptor_type(const BindingInfo& b) {
   return b.texel_floats ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER
-                       : b.uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+         : b.uniform    ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
 Kernel::Kernel(Context& context, const ShaderCode& code, KernelSpec spec)
@@ -115,7 +115,8 @@ std::array<std::uint32_t, 3> Kernel::groups_for(std::array<std::uint64_t, 3> inv
   std::array<std::uint32_t, 3> groups{};
   for (int d = 0; d < 3; ++d) {
     const std::uint64_t g = (invocations[d] + spec_.workgroup[d] - 1) / spec_.workgroup[d];
-    if (g > UINT32_MAX) throw Error("kernel '" + name_ + "': dispatch of " + std::to_string(g) + " workgroups is too large");
+    if (g > UINT32_MAX)
+      throw Error("kernel '" + name_ + "': dispatch of " + std::to_string(g) + " workgroups is too large");
     groups[d] = static_cast<std::uint32_t>(g);
   }
   return groups;

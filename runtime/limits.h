@@ -13,11 +13,11 @@ struct Limits {
   std::array<std::uint32_t, 3> max_workgroup_count{};
   std::array<std::uint32_t, 3> max_workgroup_size{};
   std::uint32_t max_workgroup_invocations = 0;
-  std::uint32_t max_shared_memory = 0;          // bytes per workgroup
-  std::uint64_t max_storage_buffer_range = 0;   // bytes one descriptor may cover
-  std::uint32_t max_push_constants = 0;         // bytes
+  std::uint32_t max_shared_memory = 0;         // bytes per workgroup
+  std::uint64_t max_storage_buffer_range = 0;  // bytes one descriptor may cover
+  std::uint32_t max_push_constants = 0;        // bytes
   std::uint64_t min_storage_buffer_offset_alignment = 1;
-  std::uint64_t max_uniform_buffer_range = 0;   // bytes one uniform-buffer descriptor may cover
+  std::uint64_t max_uniform_buffer_range = 0;  // bytes one uniform-buffer descriptor may cover
   std::uint64_t min_uniform_buffer_offset_alignment = 1;
   std::uint64_t max_texel_buffer_elements = 0;  // texels one texel-buffer view may cover
   std::uint64_t min_texel_buffer_offset_alignment = 1;
@@ -26,7 +26,7 @@ struct Limits {
   // Loop iterations one invocation may run in total: llvmpipe (lavapipe) silently
   // ends loops after 65535; kernels split their work to stay below it.
   std::uint32_t max_loop_iterations = UINT32_MAX;
-  std::uint32_t subgroup_size = 0;              // the size shaders run with
+  std::uint32_t subgroup_size = 0;  // the size shaders run with
   std::uint32_t min_subgroup_size = 0;
   std::uint32_t max_subgroup_size = 0;
 };

@@ -12,15 +12,42 @@ namespace {
 // SPIR-V enumerants used below (SPIR-V 1.6 spec, section 3).
 enum : std::uint32_t {
   kMagic = 0x07230203,
-  OpName = 5, OpEntryPoint = 15, OpExecutionMode = 16, OpCapability = 17, OpTypeInt = 21, OpTypeFloat = 22,
-  OpTypeVector = 23, OpTypeImage = 25, OpTypeArray = 28, OpTypeRuntimeArray = 29, OpTypeStruct = 30,
+  OpName = 5,
+  OpEntryPoint = 15,
+  OpExecutionMode = 16,
+  OpCapability = 17,
+  OpTypeInt = 21,
+  OpTypeFloat = 22,
+  OpTypeVector = 23,
+  OpTypeImage = 25,
+  OpTypeArray = 28,
+  OpTypeRuntimeArray = 29,
+  OpTypeStruct = 30,
   OpTypePointer = 32,
-  OpConstant = 43, OpVariable = 59, OpDecorate = 71, OpMemberDecorate = 72,
-  DecSpecId = 1, DecBlock = 2, DecBufferBlock = 3, DecArrayStride = 6, DecNonWritable = 24, DecNonReadable = 25,
-  DecBinding = 33, DecDescriptorSet = 34, DecOffset = 35,
-  StorageUniformConstant = 0, StorageUniform = 2, StoragePushConstant = 9, StorageBuffer = 12,
-  ModeLocalSize = 17, ExecutionModelGLCompute = 5, CapGroupNonUniformArithmetic = 63, CapGroupNonUniformShuffle = 65,
-  DimBuffer = 5, FormatRgba32f = 1, FormatR32f = 3,
+  OpConstant = 43,
+  OpVariable = 59,
+  OpDecorate = 71,
+  OpMemberDecorate = 72,
+  DecSpecId = 1,
+  DecBlock = 2,
+  DecBufferBlock = 3,
+  DecArrayStride = 6,
+  DecNonWritable = 24,
+  DecNonReadable = 25,
+  DecBinding = 33,
+  DecDescriptorSet = 34,
+  DecOffset = 35,
+  StorageUniformConstant = 0,
+  StorageUniform = 2,
+  StoragePushConstant = 9,
+  StorageBuffer = 12,
+  ModeLocalSize = 17,
+  ExecutionModelGLCompute = 5,
+  CapGroupNonUniformArithmetic = 63,
+  CapGroupNonUniformShuffle = 65,
+  DimBuffer = 5,
+  FormatRgba32f = 1,
+  FormatR32f = 3,
 };
 
 struct Type {
@@ -58,8 +85,7 @@ std::optional<std::uint32_t> type_size(const Module& m, std::uint32_t id) {
   const Type& t = it->second;
   switch (t.op) {
     case OpTypeInt:
-    case OpTypeFloat:
-      return t.operands.at(0) / 8;
+    case OpTypeFloat: return t.operands.at(0) / 8;
     case OpTypeVector: {
       auto c = type_size(m, t.operands.at(0));
       return c ? std::optional(*c * t.operands.at(1)) : std::nullopt;
@@ -82,8 +108,7 @@ std::optional<std::uint32_t> type_size(const Module& m, std::uint32_t id) {
       }
       return size;
     }
-    default:
-      return std::nullopt;
+    default: return std::nullopt;
   }
 }
 
@@ -124,10 +149,14 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
         if (at(0) == CapGroupNonUniformArithmetic) out.uses_subgroup_arithmetic = true;
         if (at(0) == CapGroupNonUniformShuffle) out.uses_subgroup_shuffle = true;
         break;
-      case OpTypeInt: case OpTypeFloat: case OpTypeVector: case OpTypeArray:
-      case OpTypeRuntimeArray: case OpTypeStruct: case OpTypePointer: case OpTypeImage:
-        m.types[at(0)] = Type{op, {arg.begin() + 1, arg.end()}};
-        break;
+      case OpTypeInt:
+      case OpTypeFloat:
+      case OpTypeVector:
+      case OpTypeArray:
+      case OpTypeRuntimeArray:
+      case OpTypeStruct:
+      case OpTypePointer:
+      case OpTypeImage: m.types[at(0)] = Type{op, {arg.begin() + 1, arg.end()}}; break;
       case OpConstant: m.constants[at(1)] = at(2); break;
       case OpVariable: m.variables.push_back({at(1), at(0), at(2)}); break;
       case OpDecorate: m.decorations[at(0)][at(1)] = arg.size() > 2 ? arg[2] : 0; break;

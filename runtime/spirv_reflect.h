@@ -13,20 +13,20 @@ namespace ptn::rt {
 
 struct BindingInfo {
   std::uint32_t binding = 0;
-  std::string name;       // the block's instance name, else its type name
-  bool uniform = false;   // uniform block (else storage buffer)
+  std::string name;      // the block's instance name, else its type name
+  bool uniform = false;  // uniform block (else storage buffer)
   // An imageBuffer (a storage texel buffer): its floats per texel, 1 (r32f) or 4
   // (rgba32f); 0 for buffer blocks.
   std::uint32_t texel_floats = 0;
-  bool readable = true;   // false: declared writeonly
-  bool writable = true;   // false: declared readonly
+  bool readable = true;  // false: declared writeonly
+  bool writable = true;  // false: declared readonly
 };
 
 struct ShaderInterface {
-  std::vector<BindingInfo> bindings;           // set 0, sorted by binding
-  std::uint32_t push_constant_size = 0;        // bytes, 0 when there is no push block
+  std::vector<BindingInfo> bindings;                 // set 0, sorted by binding
+  std::uint32_t push_constant_size = 0;              // bytes, 0 when there is no push block
   std::array<std::uint32_t, 3> local_size{1, 1, 1};  // the literal (default) workgroup size
-  std::set<std::uint32_t> spec_ids;            // SpecId decorations present
+  std::set<std::uint32_t> spec_ids;                  // SpecId decorations present
   bool uses_subgroup_arithmetic = false;
   bool uses_subgroup_shuffle = false;
 };

@@ -19,12 +19,12 @@ struct ConvPush {
   uint k_d, k_h, k_w;
   uint s_d, s_h, s_w;
   uint p_d, p_h, p_w;
-  uint activation;  // kActivation* of the output (forward kernels; activation.h)
-  uint flags;       // CONV_FLAG_*
-  uint k_begin;     // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
-  uint k_count;     // this dispatch adds (lavapipe caps loops at 65535 iterations)
-  uint n_tiles;     // GEMM lanes variant: 8-column tiles per workgroup
-  uint batch_begin; // conv_col and conv_col2im: the objects [batch_begin, batch_begin + batch)
+  uint activation;   // kActivation* of the output (forward kernels; activation.h)
+  uint flags;        // CONV_FLAG_*
+  uint k_begin;      // GEMM kernels: the part [k_begin, k_begin + k_count) of the sum
+  uint k_count;      // this dispatch adds (lavapipe caps loops at 65535 iterations)
+  uint n_tiles;      // GEMM lanes variant: 8-column tiles per workgroup
+  uint batch_begin;  // conv_col and conv_col2im: the objects [batch_begin, batch_begin + batch)
 };
 PTN_SHADER_NAMESPACE_END
 
@@ -32,6 +32,5 @@ PTN_SHADER_NAMESPACE_END
 #define CONV_FLAG_ACCUMULATE 2u  // out = act(out + sum + bias) instead of act(sum + bias)
 #define CONV_FLAG_DIRECT 4u      // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
 #define CONV_FLAG_FLIP 8u        // conv_gather: weight [large_c][small_c][taps], taps reversed
-
 
 #endif

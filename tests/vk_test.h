@@ -96,7 +96,8 @@ inline void expect_gradients_match(const nn::Parameters& p, const std::vector<fl
     const std::size_t n = nn::numel(e.shape);
     const auto at = static_cast<std::ptrdiff_t>(e.offset), end = static_cast<std::ptrdiff_t>(e.offset + n);
     const std::vector<double> want(grad.begin() + at, grad.begin() + end);
-    EXPECT_LT(nn::relative_l2_error(std::vector<float>(device_grad.begin() + at, device_grad.begin() + end), want), tol.device)
+    EXPECT_LT(nn::relative_l2_error(std::vector<float>(device_grad.begin() + at, device_grad.begin() + end), want),
+              tol.device)
         << e.name;
     const auto r = random_floats(n, seed++, -1.0f, 1.0f);
     std::vector<double> plus = theta, minus = theta;

@@ -8,8 +8,13 @@
 namespace ptn {
 
 Progress::Progress(std::string what, std::uint64_t total, std::string unit, std::FILE* out)
-    : what_(std::move(what)), unit_(std::move(unit)), total_(total), out_(out), tty_(isatty(fileno(out)) != 0),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : what_(std::move(what)),
+      unit_(std::move(unit)),
+      total_(total),
+      out_(out),
+      tty_(isatty(fileno(out)) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 std::string Progress::format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "trainer/cli.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/shapenet.h"
 #include "trainer/data/error.h"
@@ -17,7 +18,6 @@
 #include "trainer/data/render/image_io.h"
 #include "trainer/data/synth/synth.h"
 #include "trainer/progress.h"
-#include "trainer/cli.h"
 
 namespace fs = std::filesystem;
 using namespace ptn::data;
@@ -38,17 +38,32 @@ struct CommonOptions {
 void add_common(CLI::App& app, CommonOptions& o) {
   app.add_option("--out", o.out, "dataset directory to write (train.ptnd, test.ptnd, val.ptnd)")->required();
   app.add_option("--views", o.views, "views per object")->check(CLI::Range(1u, 1024u))->capture_default_str();
-  app.add_option("--elevation", o.elevation, "camera elevation, degrees")->check(CLI::Range(-90.0, 90.0))->capture_default_str();
+  app.add_option("--elevation", o.elevation, "camera elevation, degrees")
+      ->check(CLI::Range(-90.0, 90.0))
+      ->capture_default_str();
   app.add_option("--azimuth-step", o.azimuth_step, "degrees between views")->capture_default_str();
-  app.add_option("--image-size", o.image_size, "rendered image side, pixels")->check(CLI::Range(2u, 1024u))->capture_default_str();
+  app.add_option("--image-size", o.image_size, "rendered image side, pixels")
+      ->check(CLI::Range(2u, 1024u))
+      ->capture_default_str();
   app.add_option("--mask-size", o.mask_size, "silhouette side, pixels (the projector's resolution)")
-      ->check(CLI::Range(2u, 1024u))->capture_default_str();
-  app.add_option("--voxels", o.voxels, "volume resolution N (N^3 voxels)")->check(CLI::Range(2u, 256u))->capture_default_str();
-  app.add_option("--supersample", o.supersample, "anti-aliasing subpixels per axis")->check(CLI::Range(1u, 16u))->capture_default_str();
-  app.add_option("--camera", o.camera, "camera preset")->check(CLI::IsMember({"contained", "original"}))->capture_default_str();
+      ->check(CLI::Range(2u, 1024u))
+      ->capture_default_str();
+  app.add_option("--voxels", o.voxels, "volume resolution N (N^3 voxels)")
+      ->check(CLI::Range(2u, 256u))
+      ->capture_default_str();
+  app.add_option("--supersample", o.supersample, "anti-aliasing subpixels per axis")
+      ->check(CLI::Range(1u, 16u))
+      ->capture_default_str();
+  app.add_option("--camera", o.camera, "camera preset")
+      ->check(CLI::IsMember({"contained", "original"}))
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "worker threads (0: every core)")->capture_default_str();
-  app.add_option("--test-share", o.test_share, "share of objects in the test split")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  app.add_option("--val-share", o.val_share, "share of objects in the validation split")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--test-share", o.test_share, "share of objects in the test split")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--val-share", o.val_share, "share of objects in the validation split")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_flag("--overwrite", o.overwrite, "replace the splits of an existing dataset");
 }
 
@@ -157,7 +172,8 @@ int run_meshes(const CommonOptions& o, const fs::path& in, const std::string& ca
 
 // The names in `list`, with the presets "paper13" and "paper-unseen" replaced by theirs.
 template <class Paper, class Unseen>
-std::vector<std::string> expand_presets(const std::vector<std::string>& list, const Paper& paper, const Unseen& unseen) {
+std::vector<std::string> expand_presets(const std::vector<std::string>& list, const Paper& paper,
+                                        const Unseen& unseen) {
   std::vector<std::string> out;
   for (const std::string& c : list) {
     if (c == "paper13")
@@ -176,8 +192,7 @@ std::vector<std::string> synsets_of(const std::vector<ShapeNetCategory>& table) 
   return out;
 }
 
-int run_synth(const CommonOptions& o, std::vector<std::string> categories, std::uint32_t count,
-              std::uint64_t seed) {
+int run_synth(const CommonOptions& o, std::vector<std::string> categories, std::uint32_t count, std::uint64_t seed) {
   if (categories.size() == 1 && categories[0] == "all") {
     categories.clear();
     for (std::string_view c : synth_categories()) categories.emplace_back(c);
@@ -228,9 +243,9 @@ int run_info(const fs::path& dataset, bool verify) {
     for (std::size_t i = 0; i < d.size(); ++i) ++per_category[std::string(d.record(i).category_name)];
     std::printf("%s: %zu objects, %u views (elevation %g, azimuth %g..%g), images %ux%ux%u, masks %ux%u, voxels %u^3\n",
                 file.string().c_str(), d.size(), info.view_count(), info.views.empty() ? 0.0 : info.views[0].elevation,
-                info.views.empty() ? 0.0 : info.views.front().azimuth, info.views.empty() ? 0.0 : info.views.back().azimuth,
-                info.image_width, info.image_height, info.image_channels, info.mask_width, info.mask_height,
-                info.voxel_resolution);
+                info.views.empty() ? 0.0 : info.views.front().azimuth,
+                info.views.empty() ? 0.0 : info.views.back().azimuth, info.image_width, info.image_height,
+                info.image_channels, info.mask_width, info.mask_height, info.voxel_resolution);
     std::printf("  camera: focal %.6g, distance %.6g, depth %.6g..%.6g\n", info.camera.focal, info.camera.distance,
                 info.camera.near, info.camera.far);
     for (const auto& [name, n] : per_category) std::printf("  %-14s %zu\n", name.c_str(), n);
@@ -271,8 +286,10 @@ int main(int argc, char** argv) {
   CLI::App* shapenet = app.add_subcommand("shapenet", "convert a ShapeNetCore directory (v1 or v2 layout)");
   shapenet->add_option("--root", root, "ShapeNetCore root (holds <synset>/<model>/...)")->required();
   shapenet->add_option("--synsets", synsets, "synset ids, e.g. 03001627")->delimiter(',');
-  shapenet->add_option("--categories", shapenet_categories,
-                       "category names, e.g. chair,table; paper13 and paper-unseen for the paper's sets")->delimiter(',');
+  shapenet
+      ->add_option("--categories", shapenet_categories,
+                   "category names, e.g. chair,table; paper13 and paper-unseen for the paper's sets")
+      ->delimiter(',');
   shapenet->add_option("--split-file", split_file, "ShapeNet's official split (all.csv)");
   add_common(*shapenet, shapenet_o);
 
@@ -284,7 +301,9 @@ int main(int argc, char** argv) {
   add_common(*meshes, meshes_o);
 
   CLI::App* synth = app.add_subcommand("synth", "generate procedural shapes (no download needed)");
-  synth->add_option("--categories", synth_categories_list, "categories, 'all', or the paper's sets paper13 and paper-unseen")
+  synth
+      ->add_option("--categories", synth_categories_list,
+                   "categories, 'all', or the paper's sets paper13 and paper-unseen")
       ->delimiter(',')
       ->capture_default_str();
   synth->add_option("--count", count, "objects per category")->check(CLI::Range(1u, 1000000u))->capture_default_str();
@@ -300,7 +319,9 @@ int main(int argc, char** argv) {
   CLI::App* preview = app.add_subcommand("preview", "a contact sheet of inputs, masks and voxels");
   preview->add_option("dataset", dataset, "dataset directory or .ptnd file")->required();
   preview->add_option("--out", sheet, "PNG to write")->required();
-  preview->add_option("--objects", preview_objects, "objects (rows)")->check(CLI::Range(1u, 256u))->capture_default_str();
+  preview->add_option("--objects", preview_objects, "objects (rows)")
+      ->check(CLI::Range(1u, 256u))
+      ->capture_default_str();
   preview->add_option("--views", preview_views, "views per object")->check(CLI::Range(1u, 64u))->capture_default_str();
 
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;

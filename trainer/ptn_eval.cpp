@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "runtime/context.h"
+#include "trainer/cli.h"
 #include "trainer/data/error.h"
 #include "trainer/data/render/image_io.h"
 #include "trainer/infer/baselines.h"
@@ -27,7 +28,6 @@
 #include "trainer/infer/tally.h"
 #include "trainer/progress.h"
 #include "trainer/run/batch.h"
-#include "trainer/cli.h"
 
 namespace fs = std::filesystem;
 using namespace ptn;
@@ -131,7 +131,8 @@ int run_eval(const EvalOptions& o) {
   rt::Context context(o.context);
   std::vector<std::unique_ptr<infer::Predictor>> predictors;
   for (std::size_t i = 0; i < checkpoints.size(); ++i)
-    predictors.push_back(std::make_unique<infer::Predictor>(context, checkpoints[i], o.checkpoints[i].string(), o.batch));
+    predictors.push_back(
+        std::make_unique<infer::Predictor>(context, checkpoints[i], o.checkpoints[i].string(), o.batch));
   const std::size_t P = predictors.size();  // the baselines' methods follow the models'
   infer::IdentityEncoder encoder(context, predictors[0]->model());
 
@@ -149,13 +150,18 @@ int run_eval(const EvalOptions& o) {
                                      std::to_string(predictors[i]->model().config().f_dim) + ")"});
   methods.push_back({"mean_shape", "voxel-wise mean of the " + std::to_string(train.size()) +
                                        " training volumes, thresholded at 0.5, for every input"});
-  methods.push_back({"nn", "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, "
-                           "among " + n_cand + " training pairs (the paper used VGG fc6 features, which cannot be "
-                           "downloaded here)"});
+  methods.push_back({"nn",
+                     "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, "
+                     "among " +
+                         n_cand +
+                         " training pairs (the paper used VGG fc6 features, which cannot be "
+                         "downloaded here)"});
   methods.push_back({"nn_identity", "volume of the training (object, view) nearest by " +
                                         std::string(P == 1 ? "the model's " : names[0] + "'s ") +
-                                        std::to_string(encoder.dim()) + "-value identity code (encoder.identity), "
-                                        "among the same " + n_cand + " pairs"});
+                                        std::to_string(encoder.dim()) +
+                                        "-value identity code (encoder.identity), "
+                                        "among the same " +
+                                        n_cand + " pairs"});
   infer::IouTally tally(methods, views, test.info().categories);
 
   Progress progress("eval " + o.split, inputs.size(), "inputs");
@@ -226,18 +232,22 @@ int main(int argc, char** argv) {
   app.add_option("--baselines-from", o.baselines_from,
                  "dataset directory whose train split the baselines come from instead (out-of-category evaluation: "
                  "the one the model was trained on); --data then needs no train split");
-  app.add_option("--split", o.split, "split to evaluate")->check(CLI::IsMember({"test", "val", "train"}))
+  app.add_option("--split", o.split, "split to evaluate")
+      ->check(CLI::IsMember({"test", "val", "train"}))
       ->capture_default_str();
-  app.add_option("--out", o.out, "directory for eval.json, eval.md, iou_per_view.csv, iou_per_view.png (and qualitative.png)")
+  app.add_option("--out", o.out,
+                 "directory for eval.json, eval.md, iou_per_view.csv, iou_per_view.png (and qualitative.png)")
       ->capture_default_str();
   app.add_option("--limit", o.limit, "evaluate N objects spread evenly over the split (0: all)")->capture_default_str();
   app.add_option("--figure", o.figure,
                  "objects in qualitative.png (the paper's Figure 2): each seen from view 4, beside renders of its "
                  "volume and of each model's prediction (0: no figure)")
-      ->check(CLI::Range(0u, 64u))->capture_default_str();
+      ->check(CLI::Range(0u, 64u))
+      ->capture_default_str();
   app.add_option("--batch", o.batch, "inputs per model replay")->check(CLI::Range(1u, 256u))->capture_default_str();
   app.add_option("--nn-samples", o.nn_samples, "training (object, view) pairs searched by the nearest neighbours")
-      ->check(CLI::Range(1u, 100000u))->capture_default_str();
+      ->check(CLI::Range(1u, 100000u))
+      ->capture_default_str();
   app.add_option("--device", o.context.device, "device index or name substring (default: $PTN_DEVICE, else the best)");
   app.add_flag("--validation", o.context.validation, "enable the validation layer with synchronization checks");
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "runtime/context.h"
+#include "trainer/cli.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/error.h"
 #include "trainer/data/mesh/mesh_io.h"
@@ -22,7 +23,6 @@
 #include "trainer/infer/outputs.h"
 #include "trainer/infer/predictor.h"
 #include "trainer/run/batch.h"
-#include "trainer/cli.h"
 
 namespace fs = std::filesystem;
 using namespace ptn;
@@ -63,8 +63,7 @@ fs::path with_suffix(const fs::path& prefix, const char* suffix) { return fs::pa
 int run_predict(const PredictOptions& o) {
   if (o.image.empty() == o.data.empty()) throw InferError("give exactly one of --image and --data");
   // The input first: a bad image is reported before any device work.
-  const data::Image input =
-      o.image.empty() ? dataset_image(o) : infer::model_input_image(data::read_image(o.image));
+  const data::Image input = o.image.empty() ? dataset_image(o) : infer::model_input_image(data::read_image(o.image));
   const ckpt::Checkpoint checkpoint = infer::read_model_checkpoint(o.checkpoint);
   const fs::path npy = with_suffix(o.out, ".npy"), binvox = with_suffix(o.out, ".binvox"),
                  obj = with_suffix(o.out, ".obj"), png = with_suffix(o.out, ".png");
@@ -96,7 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint", o.checkpoint, "model checkpoint (.safetensors)")->required();
   app.add_option("--image", o.image, "input PNG or JPEG, any size (centred and scaled onto white unless 64x64)");
   app.add_option("--data", o.data, "dataset directory, instead of --image: the input is a stored view");
-  app.add_option("--split", o.split, "with --data: the split")->check(CLI::IsMember({"test", "val", "train"}))
+  app.add_option("--split", o.split, "with --data: the split")
+      ->check(CLI::IsMember({"test", "val", "train"}))
       ->capture_default_str();
   app.add_option("--object", o.object, "with --data: the object's index in the split")->capture_default_str();
   app.add_option("--view", o.view, "with --data: the view's index")->capture_default_str();

@@ -4,9 +4,9 @@
 #include <cstring>
 
 #include "runtime/context.h"
+#include "trainer/cli.h"
 #include "trainer/run/train_cli.h"
 #include "trainer/run/trainer.h"
-#include "trainer/cli.h"
 
 int main(int argc, char** argv) {
   ptn::run::TrainCommandLine cl;
@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
   return ptn::run_reporting_errors([&]() -> int {
     ptn::run::TrainOptions& o = cl.options;
-    if (cl.resume.empty() == cl.out.empty()) throw std::invalid_argument("give either --out (a new run) or --resume (a run to continue)");
+    if (cl.resume.empty() == cl.out.empty())
+      throw std::invalid_argument("give either --out (a new run) or --resume (a run to continue)");
     if (cl.resume.empty() && o.data.empty()) throw std::invalid_argument("--data is required for a new run");
     o.train_encoder = !cl.freeze;
     if (!cl.resume.empty() && cl.steps->count() == 0) o.steps = 0;  // a resume keeps the run's own --steps

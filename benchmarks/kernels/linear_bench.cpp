@@ -10,7 +10,8 @@ struct Layer {
   const char* name;
   std::uint32_t in, out;
 };
-const Layer kLayers[] = {{"fc1", 16384, 1024}, {"fc2", 1024, 1024}, {"identity", 1024, 512}, {"decoder_fc", 512, 13824}};
+const Layer kLayers[] = {
+    {"fc1", 16384, 1024}, {"fc2", 1024, 1024}, {"identity", 1024, 512}, {"decoder_fc", 512, 13824}};
 
 enum Direction { kForward, kBackwardData, kBackwardWeight };
 

@@ -51,6 +51,11 @@ def source(e):
     return f"{e['split']} split of `{e['dataset']}`: {e['objects']} objects x {views} views = {e['inputs']} inputs"
 
 
+def sources(test, train, note=""):
+    """The lines under a table naming what its test and training columns were measured on."""
+    return ["", f"Test: {source(test)}{note}."] + ([f"Training: {source(train)}."] if train is not None else [])
+
+
 def chair_table(root):
     out = ["### Table 1: single class (chair), training and test IoU", ""]
     test, train = load(root, "chair-all", "test"), load(root, "chair-all", "train")
@@ -59,10 +64,7 @@ def chair_table(root):
     rows = [[name, num(mean(train, key)), num(mean(test, key)), num(PAPER_CHAIR["all"].get(key))]
             for key, name in METHODS]
     out.append(table(["method", "training IoU (ours)", "test IoU (ours)", "test IoU (paper)"], rows))
-    out += ["", f"Test: {source(test)}."]
-    if train is not None:
-        out.append(f"Training: {source(train)}.")
-    return out
+    return out + sources(test, train)
 
 
 def views_table(root):
@@ -99,10 +101,7 @@ def multiclass_table(root):
         rows.append(["mean (training)"] + [num(mean(train, k)) for k in keys])
     rows.append(["mean (paper, test)", num(PAPER_MULTICLASS_PROJ_MEAN)] + [""] * (len(keys) - 1))
     out.append(table(["category"] + [n for _, n in METHODS], rows))
-    out += ["", f"Test: {source(test)}; the mean is over all inputs."]
-    if train is not None:
-        out.append(f"Training: {source(train)}.")
-    return out
+    return out + sources(test, train, "; the mean is over all inputs")
 
 
 def unseen_table(root):

@@ -31,8 +31,8 @@ TEST(CheckpointCorrupt, EveryTruncationIsRejected) {
   const std::vector<std::uint8_t> full = encode_checkpoint(small_checkpoint(), "small");
   ASSERT_NO_THROW(parse_checkpoint(full, "small"));
   for (std::size_t n = 0; n < full.size(); ++n) {
-    const std::string what = expect_error(
-        [&] { parse_checkpoint(std::span(full).first(n), "cut.safetensors"); }, {"cut.safetensors: "});
+    const std::string what =
+        expect_error([&] { parse_checkpoint(std::span(full).first(n), "cut.safetensors"); }, {"cut.safetensors: "});
     if (n < 8) {
       EXPECT_NE(what.find("too short"), std::string::npos) << what;
     } else if (n < full.size() - 22) {
@@ -47,10 +47,11 @@ TEST(CheckpointCorrupt, EveryTruncationIsRejected) {
 }
 
 TEST(CheckpointCorrupt, HeaderLength) {
-  expect_error([&] { parse_checkpoint(with_length("{}", UINT64_MAX), "f"); }, {"f: header length 18446744073709551615",
-                                                                             "exceeds the limit of 100000000"});
+  expect_error([&] { parse_checkpoint(with_length("{}", UINT64_MAX), "f"); },
+               {"f: header length 18446744073709551615", "exceeds the limit of 100000000"});
   expect_error([&] { parse_checkpoint(with_length("{}", 100'000'001), "f"); }, {"exceeds the limit"});
-  expect_error([&] { parse_checkpoint(with_length("{}", 3), "f"); }, {"header length 3 runs past the end of the 10-byte"});
+  expect_error([&] { parse_checkpoint(with_length("{}", 3), "f"); },
+               {"header length 3 runs past the end of the 10-byte"});
   expect_error([&] { parse_checkpoint(with_length("{}", 0), "f"); }, {"does not start with '{'"});
   expect_error([&] { parse_checkpoint(file_of(" {}"), "f"); }, {"does not start with '{'"});
   expect_error([&] { parse_checkpoint(file_of("[]"), "f"); }, {"does not start with '{'"});
@@ -65,8 +66,7 @@ TEST(CheckpointCorrupt, BadJson) {
   expect_error([&] { parse_checkpoint(file_of("{\"a\n\":1}"), "f"); }, {"not valid JSON"});
   expect_error([&] { parse_checkpoint(file_of(R"({/*c*/})"), "f"); }, {"not valid JSON"});
   expect_error([&] { parse_checkpoint(file_of(R"({"t":{"shape":[[[1]]]}})"), "f"); }, {"nests deeper", "'t'"});
-  expect_error([&] { parse_checkpoint(file_of(R"({"t":)" + std::string(100000, '[')), "f"); },
-               {"nests deeper"});
+  expect_error([&] { parse_checkpoint(file_of(R"({"t":)" + std::string(100000, '[')), "f"); }, {"nests deeper"});
   expect_error([&] { parse_checkpoint(file_of(R"({"t":[1]})"), "f"); }, {"tensor 't': entry is array"});
 }
 
@@ -108,12 +108,12 @@ TEST(CheckpointCorrupt, Shapes) {
                          "f");
       },
       {"overflows 64 bits"});
-  expect_error([&] { parse_checkpoint(one(R"("dtype":"U8","shape":[99999999999999999999],"data_offsets":[0,1])", 1),
-                                      "f"); },
-               {"expected integers >= 0"});
-  expect_error([&] { parse_checkpoint(one(R"("dtype":"F64","shape":[2305843009213693952],"data_offsets":[0,0])", 0),
-                                      "f"); },
-               {"overflows 64 bits"});
+  expect_error(
+      [&] { parse_checkpoint(one(R"("dtype":"U8","shape":[99999999999999999999],"data_offsets":[0,1])", 1), "f"); },
+      {"expected integers >= 0"});
+  expect_error(
+      [&] { parse_checkpoint(one(R"("dtype":"F64","shape":[2305843009213693952],"data_offsets":[0,0])", 0), "f"); },
+      {"overflows 64 bits"});
 }
 
 TEST(CheckpointCorrupt, Offsets) {
@@ -144,7 +144,8 @@ TEST(CheckpointCorrupt, Offsets) {
 }
 
 TEST(CheckpointCorrupt, EntriesAndMetadata) {
-  expect_error([&] { parse_checkpoint(one(R"("dtype":"U8","shape":[1])", 1), "f"); }, {"tensor 't': no 'data_offsets'"});
+  expect_error([&] { parse_checkpoint(one(R"("dtype":"U8","shape":[1])", 1), "f"); },
+               {"tensor 't': no 'data_offsets'"});
   expect_error([&] { parse_checkpoint(one(R"("dtype":"U8","shape":[1],"data_offsets":[0,1],"x":0)", 1), "f"); },
                {"unknown field 'x'"});
   expect_error([&] { parse_checkpoint(file_of(R"({"":{"dtype":"U8","shape":[1],"data_offsets":[0,1]}})", {1}), "f"); },

@@ -21,15 +21,14 @@ using test::with_length;
 // reference writer's order (descending alignment, then name).
 std::vector<std::uint8_t> golden_file() {
   std::vector<std::uint8_t> f = {0xD0, 0, 0, 0, 0, 0, 0, 0};
-  const std::string header =
-      R"({"__metadata__":{"format":"pt","step":"7"},)"
-      R"("a":{"dtype":"U64","shape":[],"data_offsets":[0,8]},)"
-      R"("b":{"dtype":"F32","shape":[2],"data_offsets":[8,16]},)"
-      R"("m":{"dtype":"U8","shape":[3],"data_offsets":[16,19]}})"
-      "     ";
+  const std::string header = R"({"__metadata__":{"format":"pt","step":"7"},)"
+                             R"("a":{"dtype":"U64","shape":[],"data_offsets":[0,8]},)"
+                             R"("b":{"dtype":"F32","shape":[2],"data_offsets":[8,16]},)"
+                             R"("m":{"dtype":"U8","shape":[3],"data_offsets":[16,19]}})"
+                             "     ";
   f.insert(f.end(), header.begin(), header.end());
   const std::vector<std::uint8_t> data = {
-      0x05, 0, 0, 0, 0, 0, 0, 0,           // a = 5
+      0x05, 0,    0,    0,    0, 0, 0, 0,  // a = 5
       0x00, 0x00, 0x80, 0x3F,              // b[0] = 1.0f
       0x00, 0x00, 0x00, 0xC0,              // b[1] = -2.0f
       0x01, 0x02, 0x03,                    // m
@@ -81,7 +80,9 @@ TEST(CheckpointFormat, WriterMatchesTheReferenceLayouts) {
   Checkpoint empty;
   EXPECT_EQ(encode_checkpoint(empty, "x"), with_length("{}      ", 8));
   empty.metadata["framework"] = "pt";
-  EXPECT_EQ(encode_checkpoint(empty, "x"), with_length(R"({"__metadata__":{"framework":"pt"}})" "     ", 40));
+  EXPECT_EQ(encode_checkpoint(empty, "x"), with_length(R"({"__metadata__":{"framework":"pt"}})"
+                                                       "     ",
+                                                       40));
 
   Checkpoint one;
   one.tensors["attn.0"] = TensorData::from_f32(std::vector<float>{0, 1, 2, 3, 4, 5}, {1, 2, 3});
@@ -98,8 +99,8 @@ TEST(CheckpointFormat, WriterMatchesTheReferenceLayouts) {
 Checkpoint varied_checkpoint() {
   Checkpoint c;
   std::vector<float> special;
-  for (const std::uint32_t b : {0x7FC00001u, 0xFFC12345u, 0x7F800001u, 0x80000000u, 0x00000001u, 0x807FFFFFu,
-                                0x7F800000u, 0x00000000u})
+  for (const std::uint32_t b :
+       {0x7FC00001u, 0xFFC12345u, 0x7F800001u, 0x80000000u, 0x00000001u, 0x807FFFFFu, 0x7F800000u, 0x00000000u})
     special.push_back(bits_to_float(b));
   c.tensors["enc.conv1.w"] = TensorData::from_f32(special, {2, 2, 2});
   const std::uint64_t steps[3] = {0, 1234567, UINT64_MAX};
@@ -156,24 +157,25 @@ TEST(CheckpointFormat, HeaderIsCompactPaddedAndAligned) {
     EXPECT_EQ(offset % find_dtype(t->dtype)->size, 0u) << t->dtype;
     offset += t->bytes.size();
   }
-  EXPECT_EQ(order, (std::vector<std::string>{"U64", "I64", "F64", "F32", "F32", "F32", "U32", "I32", "BF16",
-                                             "F16", "I8", "U8", "U8", "BOOL"}));
+  EXPECT_EQ(order, (std::vector<std::string>{"U64", "I64", "F64", "F32", "F32", "F32", "U32", "I32", "BF16", "F16",
+                                             "I8", "U8", "U8", "BOOL"}));
   EXPECT_EQ(offset - h.prefix.size(), h.data_bytes);
 }
 
 TEST(CheckpointFormat, ReaderAcceptsOtherValidLayouts) {
   // Unpadded header, tensors out of offset order, whitespace and newlines, no metadata.
-  const std::string header = "{\n  \"z\": {\"data_offsets\": [0, 2], \"shape\": [2], \"dtype\": \"I8\"},\n"
-                             "  \"a\": {\"dtype\": \"U8\", \"shape\": [1], \"data_offsets\": [2, 3]}\n}\t\r\n ";
+  const std::string header =
+      "{\n  \"z\": {\"data_offsets\": [0, 2], \"shape\": [2], \"dtype\": \"I8\"},\n"
+      "  \"a\": {\"dtype\": \"U8\", \"shape\": [1], \"data_offsets\": [2, 3]}\n}\t\r\n ";
   const Checkpoint c = parse_checkpoint(file_of(header, {0xFF, 0x01, 0x07}), "other");
   EXPECT_TRUE(c.metadata.empty());
   EXPECT_EQ(c.tensor("z").bytes, (std::vector<std::uint8_t>{0xFF, 0x01}));
   EXPECT_EQ(c.tensor("a").bytes, (std::vector<std::uint8_t>{0x07}));
   // Empty metadata, empty tensors at shared offsets, and no data at all.
-  const Checkpoint e = parse_checkpoint(
-      file_of(R"({"__metadata__":{},"x":{"dtype":"F32","shape":[0],"data_offsets":[0,0]},)"
-              R"("y":{"dtype":"F64","shape":[2,0],"data_offsets":[0,0]}})"),
-      "empty");
+  const Checkpoint e =
+      parse_checkpoint(file_of(R"({"__metadata__":{},"x":{"dtype":"F32","shape":[0],"data_offsets":[0,0]},)"
+                               R"("y":{"dtype":"F64","shape":[2,0],"data_offsets":[0,0]}})"),
+                       "empty");
   EXPECT_EQ(e.tensors.size(), 2u);
   EXPECT_TRUE(e.tensor("y").bytes.empty());
   EXPECT_TRUE(parse_checkpoint(file_of("{}"), "none").tensors.empty());

@@ -48,9 +48,9 @@ TEST(CheckpointRunDir, ListsCheckpointsByStep) {
   touch(dir.path / "step-7.safetensors");
   touch(dir.path / "log.txt");
   fs::create_directory(dir.path / "step-00000500.safetensors");
-  EXPECT_EQ(names(list_checkpoints(dir.path)), (std::vector<std::string>{"step-00000002.safetensors",
-                                                                          "step-00000030.safetensors",
-                                                                          "step-00000100.safetensors"}));
+  EXPECT_EQ(names(list_checkpoints(dir.path)),
+            (std::vector<std::string>{"step-00000002.safetensors", "step-00000030.safetensors",
+                                      "step-00000100.safetensors"}));
   EXPECT_TRUE(list_checkpoints(dir.path / "no-such-run").empty());
   expect_error([&] { list_checkpoints(dir.path / "log.txt"); }, {"log.txt: not a directory"});
 }
@@ -70,8 +70,7 @@ TEST(CheckpointRunDir, LatestSkipsCorruptNewerCheckpoints) {
   EXPECT_EQ(latest.step, 20u);
   EXPECT_EQ(latest.checkpoint.u64("step"), std::vector<std::uint64_t>{20});
   ASSERT_EQ(latest.skipped.size(), 2u);
-  EXPECT_NE(latest.skipped[0].find("step-00000040.safetensors: header length"), std::string::npos)
-      << latest.skipped[0];
+  EXPECT_NE(latest.skipped[0].find("step-00000040.safetensors: header length"), std::string::npos) << latest.skipped[0];
   EXPECT_NE(latest.skipped[1].find("step-00000030.safetensors: "), std::string::npos) << latest.skipped[1];
   EXPECT_NE(latest.skipped[1].find("run past the"), std::string::npos) << latest.skipped[1];
 }

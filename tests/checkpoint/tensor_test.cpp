@@ -109,7 +109,9 @@ TEST(CheckpointText, QuotedKeepsMessagesOnOneLine) {
   EXPECT_EQ(quote_name("enc.conv1.w"), "'enc.conv1.w'");
   EXPECT_EQ(quote_name("a\nb\\c'd"), "'a\\x0Ab\\x5Cc\\x27d'");
   EXPECT_EQ(quote_name("\xC3\xA9t\xC3\xA9"), "'\xC3\xA9t\xC3\xA9'");  // valid UTF-8 is kept
-  EXPECT_EQ(quote_name("\xFF" "a"), "'\\xFFa'");                      // invalid UTF-8 is escaped
+  EXPECT_EQ(quote_name("\xFF"
+                       "a"),
+            "'\\xFFa'");  // invalid UTF-8 is escaped
   const std::string q = quote_name(std::string(1000, 'x'));
   EXPECT_EQ(q, "'" + std::string(80, 'x') + "...'");
 }

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "error_of.h"
+#include "temp_dir.h"
 #include "trainer/data/dataset/crc32c.h"
 #include "trainer/data/dataset/reader.h"
 #include "trainer/data/dataset/writer.h"
-#include "error_of.h"
-#include "temp_dir.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
 
@@ -75,8 +75,8 @@ std::vector<DatasetRecord> write_dataset(const fs::path& path, const DatasetInfo
   DatasetWriter w;
   w.open(path, info);
   for (int i = 0; i < count; ++i) {
-    records.push_back(random_record(info, rng, info.categories[i % info.categories.size()],
-                                    "model_" + std::to_string(i)));
+    records.push_back(
+        random_record(info, rng, info.categories[i % info.categories.size()], "model_" + std::to_string(i)));
     w.add(records.back());
   }
   w.finish();
@@ -132,9 +132,9 @@ TEST(DatasetFormat, RoundTripGivesBackEveryByte) {
   // The file is exactly header + records + index (docs/dataset.md).
   std::uint64_t expected = header_bytes(info) + records.size() * kIndexEntryBytes;
   for (const auto& r : records)
-    expected += record_layout(info, static_cast<std::uint32_t>(r.model_id.size()),
-                              static_cast<std::uint32_t>(r.source.size()))
-                    .size;
+    expected +=
+        record_layout(info, static_cast<std::uint32_t>(r.model_id.size()), static_cast<std::uint32_t>(r.source.size()))
+            .size;
   EXPECT_EQ(fs::file_size(path), expected);
 }
 
@@ -281,8 +281,8 @@ TEST_F(DatasetOpen, AFlippedRecordByteFailsThatRecordsVerification) {
 }
 
 TEST_F(DatasetOpen, TruncatedFilesAreNamedSo) {
-  for (std::size_t keep : {bytes_.size() - 1, bytes_.size() / 2, std::size_t{200}, std::size_t{112},
-                           std::size_t{60}, std::size_t{10}, std::size_t{5}}) {
+  for (std::size_t keep : {bytes_.size() - 1, bytes_.size() / 2, std::size_t{200}, std::size_t{112}, std::size_t{60},
+                           std::size_t{10}, std::size_t{5}}) {
     const std::vector<std::uint8_t> b(bytes_.begin(), bytes_.begin() + static_cast<std::ptrdiff_t>(keep));
     EXPECT_NE(open_bytes(b).find("truncated"), std::string::npos) << keep << ": " << open_bytes(b);
   }
@@ -342,7 +342,8 @@ TEST_F(DatasetOpen, SurvivesRandomMutations) {
       for (int k = 7; k >= 0; --k) io = (io << 8) | b[24 + static_cast<std::size_t>(k)];
       if (hb >= kFixedHeaderBytes && hb <= b.size() && io <= b.size()) {
         const std::uint32_t crc = header_checksum(std::span(b).first(hb), std::span(b).subspan(io));
-        for (int k = 0; k < 4; ++k) b[kHeaderChecksumOffset + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
+        for (int k = 0; k < 4; ++k)
+          b[kHeaderChecksumOffset + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(crc >> (8 * k));
       }
     }
     const fs::path p = dir_.path / "fuzz.ptnd";
@@ -368,8 +369,9 @@ TEST_F(DatasetOpen, CheckCompatibleNamesTheFirstMismatch) {
   const Dataset ds = Dataset::open(path_);
   ExpectedLayout x;
   x.image_size = 5;
-  EXPECT_NE(error_of([&] { ds.check_compatible(x); }).find("incompatible image size: the dataset has 5x3, expected 5x5"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of([&] { ds.check_compatible(x); }).find("incompatible image size: the dataset has 5x3, expected 5x5"),
+      std::string::npos)
       << error_of([&] { ds.check_compatible(x); });
 
   TempDir dir{"ptn_dataset"};

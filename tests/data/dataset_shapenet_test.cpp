@@ -8,9 +8,9 @@
 #include <fstream>
 #include <string>
 
-#include "trainer/data/dataset/shapenet.h"
 #include "error_of.h"
 #include "temp_dir.h"
+#include "trainer/data/dataset/shapenet.h"
 #include "trainer/data/error.h"
 #include "trainer/data/rng.h"
 
@@ -51,8 +51,8 @@ std::vector<std::string> ids(const std::vector<ModelEntry>& models) {
 TEST(DatasetShapeNet, FindsV1AndV2ModelsSortedWithTheirAxes) {
   FakeShapeNet fake;
   const ShapeNetScan scan = scan_shapenet(fake.root);
-  EXPECT_EQ(ids(scan.models), (std::vector<std::string>{"02691156/p1", "02808440/u1", "03001627/a1", "03001627/b2",
-                                                         "04379243/t1"}));
+  EXPECT_EQ(ids(scan.models),
+            (std::vector<std::string>{"02691156/p1", "02808440/u1", "03001627/a1", "03001627/b2", "04379243/t1"}));
   ASSERT_EQ(scan.skipped.size(), 1u);
   EXPECT_NE(scan.skipped[0].find("c3"), std::string::npos);
   const ModelEntry& a1 = scan.models[2];
@@ -216,7 +216,8 @@ TEST(DatasetMeshInputs, ReadsAListFileRelativeToItsFolder) {
   TempDir dir{"ptn_shapenet"};
   touch(dir.path / "m" / "cube.obj");
   touch(dir.path / "m" / "ball.off");
-  touch(dir.path / "inputs.txt", "# my meshes\nm/cube.obj\n\n  m/ball.off  \n" + (dir.path / "m" / "cube.obj").string() + "\n");
+  touch(dir.path / "inputs.txt",
+        "# my meshes\nm/cube.obj\n\n  m/ball.off  \n" + (dir.path / "m" / "cube.obj").string() + "\n");
   const auto models = scan_mesh_inputs(dir.path / "inputs.txt");
   ASSERT_EQ(models.size(), 3u);
   EXPECT_EQ(models[0].mesh, dir.path / "m" / "cube.obj");

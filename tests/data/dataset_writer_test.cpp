@@ -8,10 +8,10 @@
 #include <iterator>
 #include <string>
 
-#include "trainer/data/dataset/reader.h"
-#include "trainer/data/dataset/writer.h"
 #include "error_of.h"
 #include "temp_dir.h"
+#include "trainer/data/dataset/reader.h"
+#include "trainer/data/dataset/writer.h"
 #include "trainer/data/error.h"
 
 namespace ptn::data {

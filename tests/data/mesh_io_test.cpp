@@ -282,15 +282,9 @@ TEST(MeshIo, MutatedFixturesParseOrThrowDataError) {
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = rng.below(static_cast<std::uint32_t>(text.size()));
       switch (rng.below(3)) {
-        case 0:
-          text[at] = alphabet[rng.below(static_cast<std::uint32_t>(alphabet.size()))];
-          break;
-        case 1:
-          text.erase(at, 1 + rng.below(8));
-          break;
-        default:
-          text.insert(at, 1, alphabet[rng.below(static_cast<std::uint32_t>(alphabet.size()))]);
-          break;
+        case 0: text[at] = alphabet[rng.below(static_cast<std::uint32_t>(alphabet.size()))]; break;
+        case 1: text.erase(at, 1 + rng.below(8)); break;
+        default: text.insert(at, 1, alphabet[rng.below(static_cast<std::uint32_t>(alphabet.size()))]); break;
       }
     }
     try {

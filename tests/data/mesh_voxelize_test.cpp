@@ -341,9 +341,8 @@ TEST(MeshVoxelize, SupersampledSphereIsCloseToTheCentresInside) {
   const Mesh sphere = sphere_mesh(0.8f, 64, 128);
   const std::uint32_t n = 32;
   const double c = (n - 1) / 2.0, r = 0.8 * (n - 1) / 2.0;
-  const Volume inside = volume_where(n, [&](int d, int h, int w) {
-    return (d - c) * (d - c) + (h - c) * (h - c) + (w - c) * (w - c) < r * r;
-  });
+  const Volume inside = volume_where(
+      n, [&](int d, int h, int w) { return (d - c) * (d - c) + (h - c) * (h - c) + (w - c) * (w - c) < r * r; });
   const double excess = double(voxelize(sphere, n).occupied()) / double(inside.occupied()) - 1;
   EXPECT_LT(std::abs(excess), 0.12) << excess;
   EXPECT_GT(voxelize_solid(sphere, n).occupied(), voxelize(sphere, n).occupied());

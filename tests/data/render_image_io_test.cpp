@@ -75,10 +75,10 @@ TEST(ImageIo, AlphaIsCompositedOnWhite) {
 
 TEST(ImageIo, ReadsBmp) {
   // A 2x1 24-bit BMP: rows bottom-up, BGR, padded to 4 bytes.
-  std::vector<std::uint8_t> bmp{'B', 'M', 62, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header
-                                40, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 24, 0, 0, 0, 0, 0, 8, 0, 0, 0,
-                                0x13, 0x0b, 0, 0, 0x13, 0x0b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                10, 20, 30, 40, 50, 60, 0, 0};
+  std::vector<std::uint8_t> bmp{'B', 'M', 62, 0, 0, 0, 0, 0, 0,    0,    54, 0,  0,    0,  // file header
+                                40,  0,   0,  0, 2, 0, 0, 0, 1,    0,    0,  0,  1,    0,    24, 0,
+                                0,   0,   0,  0, 8, 0, 0, 0, 0x13, 0x0b, 0,  0,  0x13, 0x0b, 0,  0,
+                                0,   0,   0,  0, 0, 0, 0, 0, 10,   20,   30, 40, 50,   60,   0,  0};
   const Image img = decode_image(bmp, "two.bmp");
   ASSERT_EQ(img.width, 2u);
   ASSERT_EQ(img.channels, 3u);
@@ -109,10 +109,11 @@ TEST(ImageIo, RefusesJpegHuffmanTablesOfMoreThan256Codes) {
 // Found by tests/fuzz/image_fuzz.cpp (corpus/image/oom_png_idat_length.png): stb_image 2.27
 // sizes its buffer from an IDAT chunk's length before reading it, 2 GiB for a 145-byte file.
 TEST(ImageIo, RefusesPngChunksRunningPastTheEnd) {
-  const std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',          // signature
-                                      0, 0, 0, 13, 'I', 'H', 'D', 'R', 0, 0, 0, 2, 0, 0, 0, 2,  // 2x2
-                                      8, 0, 0, 0, 0, 0, 0, 0, 0,                                // grey, CRC 0
-                                      0x40, 0x40, 0, 0x45, 'I', 'D', 'A', 'T', 0x78, 0x5e};     // 1 GB claimed
+  const std::vector<std::uint8_t> png{0x89, 'P',  'N', 'G',  '\r', '\n', 0x1a, '\n',  // signature
+                                      0,    0,    0,   13,   'I',  'H',  'D',  'R',  0,    0,
+                                      0,    2,    0,   0,    0,    2,                              // 2x2
+                                      8,    0,    0,   0,    0,    0,    0,    0,    0,            // grey, CRC 0
+                                      0x40, 0x40, 0,   0x45, 'I',  'D',  'A',  'T',  0x78, 0x5e};  // 1 GB claimed
   expect_unreadable([&] { decode_image(png, "idat.png"); },
                     "idat.png: not a readable image (corrupt PNG: a chunk of 1077936197 bytes");
 }
@@ -120,11 +121,11 @@ TEST(ImageIo, RefusesPngChunksRunningPastTheEnd) {
 // Found by tests/fuzz/image_fuzz.cpp (corpus/image/timeout_bmp_8965x9476.bmp): a header
 // claiming more pixels than the file could hold had stb fill them all, 5 s and 1 GB here.
 TEST(ImageIo, RefusesMorePixelsThanTheFileCanHold) {
-  const std::vector<std::uint8_t> bmp{'B', 'M', 62, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header
-                                      40, 0, 0, 0, 0x05, 0x23, 0, 0, 0x04, 0x25, 0, 0,  // 8965 x 9476
-                                      1, 0, 24, 0, 0, 0, 0, 0, 8, 0, 0, 0,
-                                      0x13, 0x0b, 0, 0, 0x13, 0x0b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                      10, 20, 30, 40, 50, 60, 0, 0};
+  const std::vector<std::uint8_t> bmp{'B', 'M',  62,   0,  0,    0,    0, 0, 0,    0,    54, 0, 0,    0,  // file header
+                                      40,  0,    0,    0,  0x05, 0x23, 0, 0, 0x04, 0x25, 0,  0,           // 8965 x 9476
+                                      1,   0,    24,   0,  0,    0,    0, 0, 8,    0,    0,  0, 0x13, 0x0b, 0,
+                                      0,   0x13, 0x0b, 0,  0,    0,    0, 0, 0,    0,    0,  0, 0,    10,   20,
+                                      30,  40,   50,   60, 0,    0};
   expect_unreadable([&] { decode_image(bmp, "big.bmp"); },
                     "big.bmp: not a readable image (8965x9476 is more than a 62-byte file");
 }
@@ -133,10 +134,10 @@ TEST(ImageIo, RefusesMorePixelsThanTheFileCanHold) {
 // 2.27 decodes a scan with a Huffman table no DHT defined, indexing with uninitialised memory.
 TEST(ImageIo, RefusesJpegScansWithUndefinedHuffmanTables) {
   const std::vector<std::uint8_t> jpeg{
-      0xff, 0xd8,                                                             // SOI
-      0xff, 0xc0, 0, 11, 8, 0, 8, 0, 8, 1, 1, 0x11, 0,                        // SOF0: 8x8, 1 component
-      0xff, 0xc4, 0, 20, 0x00, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  // DHT: DC 0 only
-      0xff, 0xda, 0, 8, 1, 1, 0x00, 0, 63, 0,                                 // SOS: DC 0 and AC 0
+      0xff, 0xd8,                                                                           // SOI
+      0xff, 0xc0, 0,   11, 8,    0, 8,    0, 8,  1, 1, 0x11, 0,                             // SOF0: 8x8, 1 component
+      0xff, 0xc4, 0,   20, 0x00, 1, 0,    0, 0,  0, 0, 0,    0, 0, 0, 0, 0, 0, 0, 0, 0, 0,  // DHT: DC 0 only
+      0xff, 0xda, 0,   8,  1,    1, 0x00, 0, 63, 0,                                         // SOS: DC 0 and AC 0
       0x00, 0xff, 0xd9};
   expect_unreadable([&] { decode_image(jpeg, "tables.jpg"); },
                     "tables.jpg: not a readable image (corrupt JPEG: a scan uses Huffman table AC 0");
@@ -196,8 +197,8 @@ TEST(ImageIo, ErrorsNameTheFile) {
 TEST(ImageIo, RejectsHugeImagesFromTheHeader) {
   // A grey PNG header claiming 17000 x 17000 pixels (which stb itself would accept) and
   // nothing else: refused from the header, before decoding.
-  std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                0, 0, 0x42, 0x68, 0, 0, 0x42, 0x68, 8, 0, 0, 0, 0};
+  std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G',  '\r', '\n', 0x1a, '\n', 0,    0, 0, 13, 'I', 'H', 'D',
+                                'R',  0,   0,   0x42, 0x68, 0,    0,    0x42, 0x68, 8, 0, 0,  0,   0};
   png.insert(png.end(), {0, 0, 0, 0});  // CRC (stb does not check it)
   try {
     decode_image(png, "huge.png");
@@ -217,7 +218,8 @@ TEST(ImageIo, MutatedFilesNeverCrash) {
   for (int trial = 0; trial < 3000; ++trial) {
     auto bytes = seed;
     const int flips = 1 + static_cast<int>(rng.below(8));
-    for (int f = 0; f < flips; ++f) bytes[rng.below(static_cast<std::uint32_t>(bytes.size()))] = static_cast<std::uint8_t>(rng.next());
+    for (int f = 0; f < flips; ++f)
+      bytes[rng.below(static_cast<std::uint32_t>(bytes.size()))] = static_cast<std::uint8_t>(rng.next());
     if (rng.chance(0.3)) bytes.resize(rng.below(static_cast<std::uint32_t>(bytes.size())) + 1);
     try {
       const Image img = decode_image(bytes, "fuzz.png");

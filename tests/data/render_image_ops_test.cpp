@@ -52,7 +52,8 @@ std::array<int, 4> margins(const Image& img) {
   int r0 = int(img.height), r1 = -1, c0 = int(img.width), c1 = -1;
   for (std::uint32_t r = 0; r < img.height; ++r)
     for (std::uint32_t c = 0; c < img.width; ++c)
-      if (img.at(r, c)[0] < 128) r0 = std::min(r0, int(r)), r1 = std::max(r1, int(r)), c0 = std::min(c0, int(c)), c1 = std::max(c1, int(c));
+      if (img.at(r, c)[0] < 128)
+        r0 = std::min(r0, int(r)), r1 = std::max(r1, int(r)), c0 = std::min(c0, int(c)), c1 = std::max(c1, int(c));
   return {r0, int(img.height) - 1 - r1, c0, int(img.width) - 1 - c1};
 }
 

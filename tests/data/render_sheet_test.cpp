@@ -16,8 +16,8 @@ TEST(Sheet, LaysTilesOutInRowsWithGaps) {
   tiles.emplace_back(16, 16, 1, 0);  // black grey tile
   Image red(32, 32, 3);
   for (std::size_t i = 0; i < red.pixels.size(); i += 3) red.pixels[i] = 255;
-  tiles.push_back(red);  // shrunk to 16
-  tiles.emplace_back();   // a blank cell
+  tiles.push_back(red);              // shrunk to 16
+  tiles.emplace_back();              // a blank cell
   tiles.emplace_back(8, 8, 3, 100);  // grown to 16
   tiles.emplace_back(32, 16, 1, 0);  // letterboxed: 16 x 8 on white
   const Image sheet = contact_sheet(tiles, 3, 16);
@@ -25,13 +25,13 @@ TEST(Sheet, LaysTilesOutInRowsWithGaps) {
   ASSERT_EQ(sheet.width, 2u + 3 * 18);
   ASSERT_EQ(sheet.height, 2u + 2 * 18);
   using P = std::array<std::uint8_t, 3>;
-  EXPECT_EQ(rgb_at(sheet, 0, 0), (P{160, 160, 160}));     // border gap
-  EXPECT_EQ(rgb_at(sheet, 2, 2), (P{0, 0, 0}));           // tile 0, first pixel
-  EXPECT_EQ(rgb_at(sheet, 17, 17), (P{0, 0, 0}));         // tile 0, last pixel
-  EXPECT_EQ(rgb_at(sheet, 18, 18), (P{160, 160, 160}));   // gap after it
-  EXPECT_EQ(rgb_at(sheet, 10, 20 + 8), (P{255, 0, 0}));   // tile 1
-  EXPECT_EQ(rgb_at(sheet, 10, 38 + 8), (P{160, 160, 160}));  // blank cell 2
-  EXPECT_EQ(rgb_at(sheet, 20 + 8, 2 + 8), (P{100, 100, 100}));  // tile 3, row 1
+  EXPECT_EQ(rgb_at(sheet, 0, 0), (P{160, 160, 160}));            // border gap
+  EXPECT_EQ(rgb_at(sheet, 2, 2), (P{0, 0, 0}));                  // tile 0, first pixel
+  EXPECT_EQ(rgb_at(sheet, 17, 17), (P{0, 0, 0}));                // tile 0, last pixel
+  EXPECT_EQ(rgb_at(sheet, 18, 18), (P{160, 160, 160}));          // gap after it
+  EXPECT_EQ(rgb_at(sheet, 10, 20 + 8), (P{255, 0, 0}));          // tile 1
+  EXPECT_EQ(rgb_at(sheet, 10, 38 + 8), (P{160, 160, 160}));      // blank cell 2
+  EXPECT_EQ(rgb_at(sheet, 20 + 8, 2 + 8), (P{100, 100, 100}));   // tile 3, row 1
   EXPECT_EQ(rgb_at(sheet, 20 + 1, 20 + 8), (P{255, 255, 255}));  // tile 4: white letterbox above
   EXPECT_EQ(rgb_at(sheet, 20 + 8, 20 + 8), (P{0, 0, 0}));        // and the content in the middle
 }

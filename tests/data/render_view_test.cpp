@@ -38,7 +38,8 @@ Mesh sphere(float r, int lat, int lon) {
     const double t = std::numbers::pi * i / lat;
     for (int j = 0; j < lon; ++j) {
       const double p = 2 * std::numbers::pi * j / lon;
-      m.vertices.emplace_back(float(r * std::sin(t) * std::cos(p)), float(r * std::cos(t)), float(r * std::sin(t) * std::sin(p)));
+      m.vertices.emplace_back(float(r * std::sin(t) * std::cos(p)), float(r * std::cos(t)),
+                              float(r * std::sin(t) * std::sin(p)));
     }
   }
   m.vertices.emplace_back(0.0f, -r, 0.0f);
@@ -99,8 +100,8 @@ TEST(RenderView, CubeMaskAreaIsTheProjectedHullArea) {
   o.mask_size = 64;
   o.supersample = 8;
   for (const double h : {1.0, 0.5}) {
-    for (const nn::View view : {nn::View{0, 30}, nn::View{45, 30}, nn::View{75, 30}, nn::View{200, -50},
-                                nn::View{10, 89}}) {
+    for (const nn::View view :
+         {nn::View{0, 30}, nn::View{45, 30}, nn::View{75, 30}, nn::View{200, -50}, nn::View{10, 89}}) {
       const double expected = projected_hull_area(camera, view, h, o.mask_size);
       const double got = mask_area(render_view(cube(float(h)), camera, view, o).mask);
       // Tolerance 0.5%: subpixel quantisation along ~200 edge pixels and 8-bit rounding.
@@ -147,7 +148,8 @@ TEST(RenderView, SmallShapeLandsWhereTheCameraProjectsIt) {
 TEST(RenderView, ReversedWindingAndRotatedVerticesGiveIdenticalImages) {
   Mesh m = sphere(0.8f, 12, 20);
   m.append(box({-0.9f, -0.2f, -0.9f}, {0.9f, 0.1f, 0.9f}));
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) m.colors.emplace_back(0.1f * (t % 7), 0.5f, 0.9f - 0.1f * (t % 5));
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    m.colors.emplace_back(0.1f * (t % 7), 0.5f, 0.9f - 0.1f * (t % 5));
   Mesh reversed = m, rotated = m;
   for (auto& t : reversed.triangles) std::swap(t[1], t[2]);
   for (auto& t : rotated.triangles) t = {t[2], t[1], t[0]};
@@ -196,7 +198,8 @@ TEST(RenderView, AntiAliasedEdgesHaveIntermediateValues) {
   int partial_mask = 0, partial_rgb = 0, full = 0;
   for (auto v : out.mask.pixels) partial_mask += v > 0 && v < 255, full += v == 255;
   // Values between the darkest face and white occur only along edges (and face borders).
-  for (std::size_t i = 0; i < out.rgb.pixels.size(); i += 3) partial_rgb += out.rgb.pixels[i] > 200 && out.rgb.pixels[i] < 250;
+  for (std::size_t i = 0; i < out.rgb.pixels.size(); i += 3)
+    partial_rgb += out.rgb.pixels[i] > 200 && out.rgb.pixels[i] < 250;
   EXPECT_GT(partial_mask, 20);
   EXPECT_GT(full, 100);
   EXPECT_GT(partial_rgb, 20);
@@ -351,8 +354,9 @@ TEST(RenderView, TwentyFourViewsOfTenThousandTriangles) {
   for (const auto& view : nn::view_set(24)) area += mask_area(render_view(m, camera, view).mask);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const double cpu_ms = 1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  std::printf("[ timing ] 24 views, 10000 triangles, 64 px RGB + 32 px mask, supersample 4: %.1f ms wall, %.1f ms CPU\n",
-              ms, cpu_ms);
+  std::printf(
+      "[ timing ] 24 views, 10000 triangles, 64 px RGB + 32 px mask, supersample 4: %.1f ms wall, %.1f ms CPU\n", ms,
+      cpu_ms);
   RecordProperty("ms_24_views", static_cast<int>(ms));
   // A centred unit sphere is a disk of radius f tan(asin(1 / rho)) in x, 8.598 px at 32 px;
   // the inscribed polyhedron is a little smaller (tolerance 1%).

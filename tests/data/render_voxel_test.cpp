@@ -99,7 +99,8 @@ TEST(VoxelMesh, RenderVolumeShowsTheVoxelsWhereTheCameraSeesThem) {
   // The block's centre p = (2 * 15.5 / 31 - 1, same, 2 * 25.5 / 31 - 1) lands on a grey pixel.
   const Eigen::Vector3d centre(0.0, 0.0, 2 * 25.5 / 31 - 1);
   const auto ip = nn::project(camera, {0, 30}, centre);
-  const auto* p = img.at(static_cast<std::uint32_t>(std::lround(ip.row(64))), static_cast<std::uint32_t>(std::lround(ip.column(64))));
+  const auto* p = img.at(static_cast<std::uint32_t>(std::lround(ip.row(64))),
+                         static_cast<std::uint32_t>(std::lround(ip.column(64))));
   EXPECT_LT(p[0], 230);
   EXPECT_EQ(img.at(32, 10)[0], 255);  // the left half is empty
   // The same as rendering the mesh.

@@ -48,8 +48,9 @@ Vec3 colour_centroid(const Mesh& m, const Color& c, int* count = nullptr) {
 TEST(SynthFamiliesTest, CategoriesAreThePapersThirteenThenFiveOthers) {
   const auto all = synth_categories();
   ASSERT_EQ(all.size(), 18u);
-  const std::vector<std::string_view> paper = {"airplane", "bench", "cabinet", "car",   "chair",     "display", "lamp",
-                                               "loudspeaker", "rifle", "sofa", "table", "telephone", "vessel"};
+  const std::vector<std::string_view> paper = {"airplane", "bench",     "cabinet",     "car",   "chair",
+                                               "display",  "lamp",      "loudspeaker", "rifle", "sofa",
+                                               "table",    "telephone", "vessel"};
   ASSERT_EQ(synth_paper_categories().size(), 13u);
   for (std::size_t i = 0; i < paper.size(); ++i) EXPECT_EQ(synth_paper_categories()[i], paper[i]);
   for (const auto name : {"bed", "bookshelf", "wardrobe", "motorbike", "train"}) {
@@ -125,7 +126,8 @@ TEST(SynthFamiliesTest, FamiliesVaryInPartsNotOnlyInSize) {
   // Part variants change the triangle count; at least 6 distinct counts in 50 seeds.
   for (const auto category : synth_categories()) {
     std::set<std::size_t> counts;
-    for (int seed = 0; seed < kSeeds; ++seed) counts.insert(synth_object(category, static_cast<std::uint64_t>(seed)).triangles.size());
+    for (int seed = 0; seed < kSeeds; ++seed)
+      counts.insert(synth_object(category, static_cast<std::uint64_t>(seed)).triangles.size());
     EXPECT_GE(counts.size(), 6u) << category;
   }
 }
@@ -138,7 +140,8 @@ TEST(SynthFamiliesTest, ChairSeatIsAtMidHeightAndItsBackAtPlusP0) {
     const float height = b.size().y();
     // The seat is the height with the most upward-facing area (2 cm bins).
     const auto areas = up_area_by_height(m, 0.02f);
-    const auto seat = std::max_element(areas.begin(), areas.end(), [](auto& x, auto& y) { return x.second < y.second; });
+    const auto seat =
+        std::max_element(areas.begin(), areas.end(), [](auto& x, auto& y) { return x.second < y.second; });
     const float seat_y = 0.02f * static_cast<float>(seat->first + 1);
     EXPECT_GT(seat_y, 0.35f * height);
     EXPECT_LT(seat_y, 0.65f * height);
@@ -158,7 +161,8 @@ TEST(SynthFamiliesTest, TableTopIsItsHighestAndLargestFlatPart) {
     SCOPED_TRACE(seed);
     const Mesh m = synth_object("table", static_cast<std::uint64_t>(seed));
     const auto areas = up_area_by_height(m, 0.005f);
-    const auto largest = std::max_element(areas.begin(), areas.end(), [](auto& x, auto& y) { return x.second < y.second; });
+    const auto largest =
+        std::max_element(areas.begin(), areas.end(), [](auto& x, auto& y) { return x.second < y.second; });
     EXPECT_EQ(largest->first, areas.rbegin()->first);
     EXPECT_NEAR(0.005f * static_cast<float>(largest->first), bounds(m).hi.y(), 0.006f);
   }
@@ -220,7 +224,8 @@ TEST(SynthFamiliesTest, BacksHeadsAndTailsPointToPlusP0) {
     for (const auto category : {"sofa", "bed", "airplane"}) {
       const Mesh m = synth_object(category, static_cast<std::uint64_t>(seed));
       const Bounds b = bounds(m);
-      const auto top = std::max_element(m.vertices.begin(), m.vertices.end(), [](auto& p, auto& q) { return p.y() < q.y(); });
+      const auto top =
+          std::max_element(m.vertices.begin(), m.vertices.end(), [](auto& p, auto& q) { return p.y() < q.y(); });
       EXPECT_GT(top->x(), 0.5f * (b.lo.x() + b.hi.x()) + 0.05f * b.size().x()) << category;
     }
     for (const auto category : {"cabinet", "wardrobe", "loudspeaker"}) {
@@ -245,8 +250,10 @@ TEST(SynthFamiliesTest, BacksHeadsAndTailsPointToPlusP0) {
     const Bounds rb = bounds(r);
     float front_lo = 1e9f, front_hi = -1e9f, back_lo = 1e9f, back_hi = -1e9f;
     for (const auto& p : r.vertices) {
-      if (p.x() < rb.lo.x() + 0.08f * rb.size().x()) front_lo = std::min(front_lo, p.y()), front_hi = std::max(front_hi, p.y());
-      if (p.x() > rb.hi.x() - 0.08f * rb.size().x()) back_lo = std::min(back_lo, p.y()), back_hi = std::max(back_hi, p.y());
+      if (p.x() < rb.lo.x() + 0.08f * rb.size().x())
+        front_lo = std::min(front_lo, p.y()), front_hi = std::max(front_hi, p.y());
+      if (p.x() > rb.hi.x() - 0.08f * rb.size().x())
+        back_lo = std::min(back_lo, p.y()), back_hi = std::max(back_hi, p.y());
     }
     EXPECT_GT(back_hi - back_lo, 2.0f * (front_hi - front_lo));
   }

@@ -55,7 +55,7 @@ TEST(SynthPartsTest, RotatedBoxKeepsItsVolume) {
 
 TEST(SynthPartsTest, FrustumVolumesMatchThePrismoid) {
   const int n = 12;
-  const double polygon = 0.5 * n * std::sin(2 * std::numbers::pi / n);  // area of the unit n-gon
+  const double polygon = 0.5 * n * std::sin(2 * std::numbers::pi / n);   // area of the unit n-gon
   const Mesh c = cylinder(Vec3(0, 0, 0), Vec3(1, 2, 2), 0.5f, n, kRed);  // axis length 3
   expect_valid(c);
   EXPECT_NEAR(signed_volume(c), polygon * 0.25 * 3.0, 1e-5);
@@ -92,7 +92,8 @@ TEST(SynthPartsTest, ExtrusionOfANonConvexOutlineIsExact) {
     std::reverse(l.begin(), l.end());
   }
   // A comb with deep notches: ear clipping must not cut across them.
-  const std::vector<Vec2> comb = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const std::vector<Vec2> comb = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1},
+                                  {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   const Mesh c = extrusion(comb, 0, 1, kRed);
   expect_valid(c);
   EXPECT_NEAR(signed_volume(c), 5.0 + 3 * 2.0, 1e-5);
@@ -111,7 +112,8 @@ TEST(SynthPartsTest, MitredTubeHasTheVolumeOfItsCentreLine) {
 
 TEST(SynthPartsTest, LoftAndLatheAreClosed) {
   std::vector<std::vector<Vec3>> rings;
-  for (int k = 0; k < 4; ++k) rings.push_back(ring_at(static_cast<float>(k), Vec2(0, 1), rounded_rect(0.5f + 0.1f * k, 0.3f, 0.1f, 3)));
+  for (int k = 0; k < 4; ++k)
+    rings.push_back(ring_at(static_cast<float>(k), Vec2(0, 1), rounded_rect(0.5f + 0.1f * k, 0.3f, 0.1f, 3)));
   const Mesh l = loft(rings, kRed);
   expect_valid(l);
   EXPECT_NEAR(bounds(l).hi.z(), 0.8f, 1e-5f);  // outline u runs along p2
@@ -131,7 +133,7 @@ TEST(SynthPartsTest, RoundedBoxIsSmallerThanItsBox) {
   const Mesh m = rounded_box(Vec3::Zero(), Vec3(1, 0.5f, 1), 0.2f, 4, kRed);
   expect_valid(m);
   const double full = 4.0, corners = 4 * (0.04 - std::numbers::pi * 0.01);  // per unit height: 4 r^2 (1 - pi/4)
-  EXPECT_NEAR(signed_volume(m), full - corners, 5e-3);  // 16 chords of the arcs lose 3.2e-3
+  EXPECT_NEAR(signed_volume(m), full - corners, 5e-3);                      // 16 chords of the arcs lose 3.2e-3
 }
 
 TEST(SynthPartsTest, MirroringKeepsTheWindingOutward) {

@@ -131,7 +131,7 @@ TEST(Plot, LogAxisSkipsNonPositiveValues) {
   const PlotLayout l = plot_layout(spec);
   EXPECT_NEAR(l.y_lo, 0.01 / std::pow(10.0, 0.12), 1e-12);  // 4% of three decades beyond the data
   EXPECT_NEAR(l.y_hi, 10 * std::pow(10.0, 0.12), 1e-12);
-  EXPECT_EQ(l.y_ticks.values.size(), 4u);  // 0.01, 0.1, 1, 10
+  EXPECT_EQ(l.y_ticks.values.size(), 4u);                          // 0.01, 0.1, 1, 10
   EXPECT_NEAR(l.row(1) - l.row(0.1), l.row(10) - l.row(1), 1e-9);  // decades evenly spaced
   const data::Image img = line_plot(spec);
   EXPECT_TRUE(colour_at(img, l, 3.5, std::sqrt(10.0), kBlue));  // straight in log space
@@ -204,7 +204,8 @@ TEST(Plot, WritesExamplesThatReadBack) {
   const PlotLayout l = plot_layout(loss);
   EXPECT_GT(l.y_lo, 0);
   int found = 0;
-  for (const auto& p : loss.series[0].points) found += std::isfinite(p.y) && colour_at(img, l, p.x, p.y, series_color(0));
+  for (const auto& p : loss.series[0].points)
+    found += std::isfinite(p.y) && colour_at(img, l, p.x, p.y, series_color(0));
   EXPECT_GE(found, 190);
 }
 

@@ -26,8 +26,7 @@ TEST(Ticks, StepIsTheSmallestOneTwoFiveThatFits) {
 TEST(Ticks, LinearTicksAndTheirLabels) {
   const Ticks a = linear_ticks(0, 1, 6);
   EXPECT_EQ(labels(a), (std::vector<std::string>{"0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
-  EXPECT_EQ(labels(linear_ticks(-3.7, 12.2, 8)),
-            (std::vector<std::string>{"-2", "0", "2", "4", "6", "8", "10", "12"}));
+  EXPECT_EQ(labels(linear_ticks(-3.7, 12.2, 8)), (std::vector<std::string>{"-2", "0", "2", "4", "6", "8", "10", "12"}));
   EXPECT_EQ(labels(linear_ticks(-0.05, 0.1, 4)), (std::vector<std::string>{"-0.05", "0", "0.05", "0.10"}));
   EXPECT_EQ(labels(linear_ticks(0, 2e6, 5)), (std::vector<std::string>{"0", "5e5", "1.0e6", "1.5e6", "2.0e6"}));
   EXPECT_EQ(labels(linear_ticks(1e-4, 4e-4, 4)), (std::vector<std::string>{"1e-4", "2e-4", "3e-4", "4e-4"}));
@@ -40,7 +39,8 @@ TEST(Ticks, LogTicksAreDecadesOrOneTwoFive) {
   EXPECT_TRUE(d.log);
   EXPECT_EQ(labels(d), (std::vector<std::string>{"0.001", "0.01", "0.1", "1", "10"}));
   EXPECT_EQ(labels(log_ticks(1e-8, 1e4, 6)), (std::vector<std::string>{"1e-8", "1e-3", "1e2"}));
-  EXPECT_EQ(labels(log_ticks(1e-6, 1e6, 7)), (std::vector<std::string>{"1e-6", "1e-4", "1e-2", "1e0", "1e2", "1e4", "1e6"}));
+  EXPECT_EQ(labels(log_ticks(1e-6, 1e6, 7)),
+            (std::vector<std::string>{"1e-6", "1e-4", "1e-2", "1e0", "1e2", "1e4", "1e6"}));
   EXPECT_EQ(labels(log_ticks(0.5, 1, 6)), (std::vector<std::string>{"0.5", "1"}));
   EXPECT_EQ(labels(log_ticks(0.05, 2.5, 7)), (std::vector<std::string>{"0.05", "0.1", "0.2", "0.5", "1", "2"}));
   EXPECT_EQ(labels(log_ticks(0.05, 2.5, 5)), (std::vector<std::string>{"0.1", "1"}));  // too many: decades

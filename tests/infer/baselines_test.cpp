@@ -100,7 +100,7 @@ TEST(Nearest, ExactDistancesAndTies) {
 
 TEST(Iou, CountsAtTheThreshold) {
   const std::vector<float> pred{0.6f, 0.4f, 0.9f, 0.1f, 0.5f}, truth{1, 1, 0, 0, 1};
-  EXPECT_DOUBLE_EQ(voxel_iou(pred, truth), 1.0 / 4.0);  // 0.5 itself is not occupied
+  EXPECT_DOUBLE_EQ(voxel_iou(pred, truth), 1.0 / 4.0);        // 0.5 itself is not occupied
   EXPECT_DOUBLE_EQ(voxel_iou(pred, truth, 0.3f), 3.0 / 4.0);  // 0.4 and 0.5 join
   EXPECT_DOUBLE_EQ(voxel_iou(std::vector<float>{0.1f, 0.2f}, std::vector<float>{0, 0}), 1.0);  // both empty
   EXPECT_THROW(voxel_iou(pred, std::vector<float>{1}), InferError);
@@ -114,8 +114,8 @@ TEST(Input, AnySizeBecomesTheModelsInput) {
   EXPECT_EQ(in.width, 64u);
   EXPECT_EQ(in.height, 64u);
   EXPECT_EQ(in.channels, 3u);
-  EXPECT_EQ(in.at(32, 32)[1], 0);    // the dark box, centred
-  EXPECT_EQ(in.at(1, 1)[0], 255);    // on white
+  EXPECT_EQ(in.at(32, 32)[1], 0);  // the dark box, centred
+  EXPECT_EQ(in.at(1, 1)[0], 255);  // on white
   const std::vector<float> f = input_floats(in);
   ASSERT_EQ(f.size(), kImageFloats);
   EXPECT_FLOAT_EQ(f[32 * 64 + 32], -1.0f);

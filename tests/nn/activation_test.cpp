@@ -26,7 +26,6 @@ std::vector<float> inputs(std::size_t n, std::uint32_t seed) {
 
 class ActivationTest : public VkTest {
  protected:
-
   std::vector<float> forward(Activation f, const nn::Shape& shape, const std::vector<float>& x) {
     nn::Tensor xt = upload(shape, x, "x"), yt(ctx(), shape, "y");
     rt::Graph g(ctx());

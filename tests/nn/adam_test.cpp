@@ -21,7 +21,10 @@ struct Adam {
 class AdamTest : public VkTest {
  protected:
   Adam make(rt::Context& c, const nn::Shape& s, const std::vector<float>& p0) {
-    Adam a{{c, s, "param"}, {c, s, "grad"}, {c, s, "m"}, {c, s, "v"},
+    Adam a{{c, s, "param"},
+           {c, s, "grad"},
+           {c, s, "m"},
+           {c, s, "v"},
            c.buffer(nn::kAdamHyperBytes, rt::MemoryKind::Device, "hyper"),
            c.buffer(sizeof(std::uint32_t), rt::MemoryKind::Device, "nonfinite")};
     c.upload(a.nonfinite, std::vector<std::uint32_t>{0});
@@ -32,8 +35,8 @@ class AdamTest : public VkTest {
   }
 
   // `steps` steps on one recorded graph, a new gradient uploaded before each; returns param.
-  std::vector<float> run(rt::Context& c, const nn::Shape& s, const nn::AdamConfig& config, WeightDecay decay,
-                         int steps, std::size_t* launches = nullptr) {
+  std::vector<float> run(rt::Context& c, const nn::Shape& s, const nn::AdamConfig& config, WeightDecay decay, int steps,
+                         std::size_t* launches = nullptr) {
     const std::size_t n = nn::numel(s);
     Adam a = make(c, s, random_floats(n, 1));
     rt::Graph g(c);
@@ -135,8 +138,8 @@ TEST_F(AdamTest, WriteStepStoresTheStepAndItsBiasCorrections) {
 // float; under a texel limit of 1, four of the storage build, the last ending in a partial
 // vec4. Both give the same bits as one launch.
 TEST_F(AdamTest, LargeTensorsAreUpdatedInSeveralLaunches) {
-  for (const auto& [limits, expected] : {std::pair{"storage_buffer_range=64K", 5u},
-                                          std::pair{"storage_buffer_range=64K,texel_buffer_elements=1", 4u}}) {
+  for (const auto& [limits, expected] :
+       {std::pair{"storage_buffer_range=64K", 5u}, std::pair{"storage_buffer_range=64K,texel_buffer_elements=1", 4u}}) {
     rt::Context small(lowered(limits));
     std::size_t launches = 0;
     const nn::Shape s{50001};

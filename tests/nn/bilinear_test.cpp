@@ -31,8 +31,10 @@ std::string name(const Case& c) {
 struct Inputs {
   std::vector<float> x1, x2, w, b, dy;
   explicit Inputs(const Case& c, std::uint32_t seed = 1)
-      : x1(random_floats(nn::numel(c.x1()), seed)), x2(random_floats(nn::numel(c.x2()), seed + 1)),
-        w(random_floats(nn::numel(c.w()), seed + 2, -0.05f, 0.05f)), b(random_floats(c.out, seed + 3)),
+      : x1(random_floats(nn::numel(c.x1()), seed)),
+        x2(random_floats(nn::numel(c.x2()), seed + 1)),
+        w(random_floats(nn::numel(c.w()), seed + 2, -0.05f, 0.05f)),
+        b(random_floats(c.out, seed + 3)),
         dy(random_floats(nn::numel(c.y()), seed + 4)) {}
 };
 
@@ -58,8 +60,8 @@ class BilinearTest : public VkTest {
     nn::bilinear_forward(g, x1, x2, w, b, y, p);
     nn::bilinear_backward(g, x1, x2, w, dy, {dx1, dx2, dw, db}, p);
     g.run();
-    const auto want = nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(),
-                                                      to_double(in.dy));
+    const auto want =
+        nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(), to_double(in.dy));
     // fp32 sums of up to I*J = 1536 products (dx1 and dx2 through two sums): relative L2 below 1e-5.
     const double tol = 1e-5;
     EXPECT_LT(rel_l2(get(y), nn::bilinear_forward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(),
@@ -91,8 +93,8 @@ TEST_F(BilinearTest, GradientsAccumulateByTheirFlags) {
     const Inputs in(c, 10);
     const auto before1 = random_floats(nn::numel(c.x1()), 20), before2 = random_floats(nn::numel(c.x2()), 21);
     const auto before_w = random_floats(nn::numel(c.w()), 22), before_b = random_floats(c.out, 23);
-    const auto want = nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(),
-                                                      to_double(in.dy));
+    const auto want =
+        nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(), to_double(in.dy));
     for (int flags = 1; flags < 8; ++flags) {
       const bool a1 = flags & 1, a2 = flags & 2, aw = flags & 4;
       SCOPED_TRACE("batch " + std::to_string(batch) + " flags " + std::to_string(flags));
@@ -120,8 +122,8 @@ TEST_F(BilinearTest, GradientsAccumulateByTheirFlags) {
 TEST_F(BilinearTest, ComputesOnlyTheWantedGradients) {
   const Case c{3, 5, 3, 7, Activation::None};
   const Inputs in(c, 30);
-  const auto want = nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(),
-                                                    to_double(in.dy));
+  const auto want =
+      nn::bilinear_backward_reference(to_double(in.x1), to_double(in.x2), to_double(in.w), c.w(), to_double(in.dy));
   nn::Tensor x1 = upload(c.x1(), in.x1, "x1"), x2 = upload(c.x2(), in.x2, "x2"), w = upload(c.w(), in.w, "w");
   nn::Tensor dy = upload(c.y(), in.dy, "dy"), dx1(ctx(), c.x1(), "dx1"), dw(ctx(), c.w(), "dw");
   nn::Tensor db(ctx(), {c.out}, "db");

@@ -59,8 +59,8 @@ TEST_F(ConcatTest, BackwardMatchesTheReferenceExactly) {
   for (const Case& k : kCases)
     for (int mode = 0; mode < 6; ++mode) {
       const bool acc1 = mode & 1, acc2 = mode & 2, want1 = mode != 4, want2 = mode != 5;
-      SCOPED_TRACE(std::to_string(k.batch) + " x (" + std::to_string(k.a) + " + " + std::to_string(k.c) +
-                   "), mode " + std::to_string(mode));
+      SCOPED_TRACE(std::to_string(k.batch) + " x (" + std::to_string(k.a) + " + " + std::to_string(k.c) + "), mode " +
+                   std::to_string(mode));
       const auto dy = random_floats(k.batch * (k.a + k.c), seed++);
       const auto start1 = random_floats(k.batch * k.a, seed++), start2 = random_floats(k.batch * k.c, seed++);
       std::vector<double> want1_v(start1.size()), want2_v(start2.size());

@@ -27,9 +27,9 @@ nn::Conv2dParams params(std::uint32_t sh, std::uint32_t sw, std::uint32_t ph, st
 std::vector<Case> cases() {
   using A = nn::Activation;
   return {
-      {{6, 3, 64, 64}, {64, 3, 5, 5}, params(2, 2, 2, 2, A::Relu)},      // conv1
-      {{2, 64, 32, 32}, {128, 64, 5, 5}, params(2, 2, 2, 2, A::Relu)},   // conv2
-      {{1, 128, 16, 16}, {256, 128, 5, 5}, params(2, 2, 2, 2, A::Relu)}, // conv3
+      {{6, 3, 64, 64}, {64, 3, 5, 5}, params(2, 2, 2, 2, A::Relu)},       // conv1
+      {{2, 64, 32, 32}, {128, 64, 5, 5}, params(2, 2, 2, 2, A::Relu)},    // conv2
+      {{1, 128, 16, 16}, {256, 128, 5, 5}, params(2, 2, 2, 2, A::Relu)},  // conv3
       {{2, 3, 13, 11}, {5, 3, 3, 4}, params(2, 1, 1, 2)},
       {{3, 7, 9, 10}, {11, 7, 3, 3}, params(1, 1, 0, 0, A::Tanh)},
       {{1, 2, 7, 7}, {3, 2, 7, 7}, params(1, 1, 0, 0, A::Sigmoid)},
@@ -56,8 +56,8 @@ class Conv2dTest : public VkTest {
     const nn::Shape ys = nn::conv2d_output_shape(c.x, c.w, p);
     const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
     const auto b = random_floats(c.w[0], 3), dy = random_floats(nn::numel(ys), 4);
-    Device d{{ctx(), c.x, "x"},  {ctx(), c.w, "w"},  {ctx(), {c.w[0]}, "b"}, {ctx(), ys, "y"},
-             {ctx(), ys, "dy"}, {ctx(), c.x, "dx"}, {ctx(), c.w, "dw"},    {ctx(), {c.w[0]}, "db"}};
+    Device d{{ctx(), c.x, "x"}, {ctx(), c.w, "w"},  {ctx(), {c.w[0]}, "b"}, {ctx(), ys, "y"},
+             {ctx(), ys, "dy"}, {ctx(), c.x, "dx"}, {ctx(), c.w, "dw"},     {ctx(), {c.w[0]}, "db"}};
     ctx().upload(d.x.buffer(), x);
     ctx().upload(d.w.buffer(), w);
     ctx().upload(d.b.buffer(), b);
@@ -71,11 +71,14 @@ class Conv2dTest : public VkTest {
     // fp32 sums of up to 3200 products: relative L2 error below 1e-5.
     const double tol = 1e-5;
     EXPECT_LT(rel_l2(ctx().download<float>(d.y.buffer()),
-                     nn::conv2d_forward_reference(to_double(x), c.x, to_double(w), c.w, to_double(b), p)), tol);
+                     nn::conv2d_forward_reference(to_double(x), c.x, to_double(w), c.w, to_double(b), p)),
+              tol);
     EXPECT_LT(rel_l2(ctx().download<float>(d.dx.buffer()),
-                     nn::conv2d_backward_data_reference(to_double(dy), c.x, to_double(w), c.w, p)), tol);
+                     nn::conv2d_backward_data_reference(to_double(dy), c.x, to_double(w), c.w, p)),
+              tol);
     EXPECT_LT(rel_l2(ctx().download<float>(d.dw.buffer()),
-                     nn::conv2d_backward_weight_reference(to_double(x), c.x, to_double(dy), c.w, p)), tol);
+                     nn::conv2d_backward_weight_reference(to_double(x), c.x, to_double(dy), c.w, p)),
+              tol);
     EXPECT_LT(rel_l2(ctx().download<float>(d.db.buffer()), channel_sums(dy, ys[1], std::size_t{ys[2]} * ys[3])), tol);
   }
 };
@@ -144,7 +147,9 @@ TEST_F(VkTest, Conv2dRejectsMismatchedShapes) {
   EXPECT_NE(error_of([&] { nn::conv2d_forward(g, x, w, {}, y, {}); }).find("x has 3 channels, weight expects 2"),
             std::string::npos);
   nn::Tensor w3(ctx(), {4, 3, 3, 3}, "w3"), y5(ctx(), {1, 4, 5, 5}, "y5");
-  EXPECT_NE(error_of([&] { nn::conv2d_forward(g, x, w3, {}, y5, {}); }).find("y has shape [1, 4, 5, 5], expected [1, 4, 6, 6]"),
+  EXPECT_NE(error_of([&] {
+              nn::conv2d_forward(g, x, w3, {}, y5, {});
+            }).find("y has shape [1, 4, 5, 5], expected [1, 4, 6, 6]"),
             std::string::npos);
 }
 

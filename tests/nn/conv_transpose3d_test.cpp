@@ -28,8 +28,8 @@ nn::ConvTranspose3dParams params(nn::Dims3 stride, nn::Dims3 pad, nn::Dims3 out_
 std::vector<Case> cases() {
   using A = nn::Activation;
   return {
-      {{2, 64, 3, 3, 3}, {64, 32, 4, 4, 4}, params({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, A::Relu)},  // deconv1 3 -> 6
-      {{1, 32, 6, 6, 6}, {32, 24, 5, 5, 5}, params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, A::Relu)},  // deconv2 6 -> 15
+      {{2, 64, 3, 3, 3}, {64, 32, 4, 4, 4}, params({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, A::Relu)},       // deconv1 3 -> 6
+      {{1, 32, 6, 6, 6}, {32, 24, 5, 5, 5}, params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, A::Relu)},       // deconv2 6 -> 15
       {{2, 24, 15, 15, 15}, {24, 1, 6, 6, 6}, params({2, 2, 2}, {1, 1, 1}, {0, 0, 0}, A::Sigmoid)},  // deconv3 -> 32
       {{2, 3, 2, 3, 4}, {3, 5, 3, 2, 3}, params({2, 1, 3}, {1, 0, 1}, {1, 0, 2})},
       {{1, 7, 5, 4, 3}, {7, 9, 1, 1, 1}, params({1, 1, 1}, {0, 0, 0})},
@@ -96,7 +96,8 @@ TEST(ConvTranspose3dReference, OutputShapesFollowPyTorch) {
   nn::ConvTranspose3dParams p;
   EXPECT_EQ(nn::conv_transpose3d_output_shape({6, 512, 3, 3, 3}, {512, 256, 4, 4, 4}, p), (nn::Shape{6, 256, 6, 6, 6}));
   p.stride = {2, 2, 2};
-  EXPECT_EQ(nn::conv_transpose3d_output_shape({6, 256, 6, 6, 6}, {256, 96, 5, 5, 5}, p), (nn::Shape{6, 96, 15, 15, 15}));
+  EXPECT_EQ(nn::conv_transpose3d_output_shape({6, 256, 6, 6, 6}, {256, 96, 5, 5, 5}, p),
+            (nn::Shape{6, 96, 15, 15, 15}));
   p.padding = {1, 1, 1};
   EXPECT_EQ(nn::conv_transpose3d_output_shape({6, 96, 15, 15, 15}, {96, 1, 6, 6, 6}, p), (nn::Shape{6, 1, 32, 32, 32}));
 }

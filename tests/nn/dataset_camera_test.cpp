@@ -5,11 +5,11 @@
 #include <algorithm>
 
 #include "nn/perspective_projection.h"
+#include "tests/vk_test.h"
 #include "trainer/data/mesh/normalize.h"
 #include "trainer/data/mesh/voxelize.h"
 #include "trainer/data/render/render.h"
 #include "trainer/data/synth/synth.h"
-#include "tests/vk_test.h"
 
 namespace ptn::test {
 namespace {

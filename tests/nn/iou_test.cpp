@@ -52,7 +52,7 @@ TEST_F(VkTest, IouMatchesTheReference) {
 TEST_F(VkTest, IouOfEmptyUnionIsOneAndDisjointIsZero) {
   const nn::Shape s{3, 2, 2, 2};
   std::vector<float> pred(24, 0.0f), truth(24, 0.0f);
-  for (int i = 8; i < 16; ++i) pred[i] = 0.9f;     // instance 1: predicted only
+  for (int i = 8; i < 16; ++i) pred[i] = 0.9f;              // instance 1: predicted only
   for (int i = 16; i < 24; ++i) pred[i] = truth[i] = 1.0f;  // instance 2: identical
   const Result r = device_iou(ctx(), s, pred, truth);
   EXPECT_EQ(r.iou, (std::vector<float>{1.0f, 0.0f, 1.0f}));

@@ -131,7 +131,8 @@ TEST_F(VkTest, LinearRepeatedRunsAreBitIdentical) {
   for (int r = 0; r < 3; ++r) {
     g.run();
     const std::vector<std::vector<float>> now = {ctx().download<float>(y.buffer()), ctx().download<float>(dx.buffer()),
-                                                 ctx().download<float>(dw.buffer()), ctx().download<float>(db.buffer())};
+                                                 ctx().download<float>(dw.buffer()),
+                                                 ctx().download<float>(db.buffer())};
     if (r == 0) first = now;
     EXPECT_EQ(now, first) << "replay " << r;  // float == on identical bits; no NaNs here
   }

@@ -33,8 +33,8 @@ TEST_F(VkTest, PretrainStepLossesAreTheWeightedMeanSquaredErrors) {
   const Batch b = random_batch(model, 3);
   const nn::PretrainLosses got = step.run(1, b.view());
   EXPECT_TRUE(got.parameters_finite);
-  const nn::RotatorReference ref =
-      model.forward_reference(std::vector<double>(theta.begin(), theta.end()), to_double(b.images), to_double(b.actions));
+  const nn::RotatorReference ref = model.forward_reference(std::vector<double>(theta.begin(), theta.end()),
+                                                           to_double(b.images), to_double(b.actions));
   const std::size_t per_image = model.image(0).numel(), per_mask = model.mask(0).numel();
   for (std::uint32_t k = 0; k < kSteps; ++k) {
     const double image = nn::PretrainStep::loss_reference(

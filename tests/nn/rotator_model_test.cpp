@@ -2,8 +2,8 @@
 // masks and gradients of every parameter tensor against the CPU reference in double, that
 // reference against central finite differences, and the encoder's tensors named and shaped
 // as PtnModel's.
-#include "nn/ptn_model.h"
 #include "nn/rotator_model.h"
+#include "nn/ptn_model.h"
 #include "tests/vk_test.h"
 
 namespace ptn::test {
@@ -22,13 +22,15 @@ std::vector<float> one_hot_actions(std::uint32_t seed) {
 TEST_F(VkTest, RotatorModelMatchesTheReferenceAndFiniteDifferences) {
   nn::RotatorModel model(ctx(), {2, kBatch, kSteps});
   const nn::Parameters& p = model.parameters();
-  const std::vector<float> theta = spread_parameters(p, 300), input = random_floats(model.input().numel(), 1, -1.0f, 1.0f);
+  const std::vector<float> theta = spread_parameters(p, 300),
+                           input = random_floats(model.input().numel(), 1, -1.0f, 1.0f);
   const std::vector<float> actions = one_hot_actions(2);
   ctx().upload(p.all_values().view, theta);
   ctx().upload(model.input().buffer(), input);
   const std::size_t per_step = std::size_t{kBatch} * nn::kActions;
   for (std::uint32_t k = 0; k < kSteps; ++k)
-    ctx().upload(model.actions(k).buffer(), std::vector<float>(actions.begin() + k * per_step, actions.begin() + (k + 1) * per_step));
+    ctx().upload(model.actions(k).buffer(),
+                 std::vector<float>(actions.begin() + k * per_step, actions.begin() + (k + 1) * per_step));
   // The loss: sum over steps of <R_image, image_k> + <R_mask, mask_k>, R random.
   std::vector<std::vector<double>> dimages, dmasks;
   for (std::uint32_t k = 0; k < kSteps; ++k) {
@@ -57,7 +59,8 @@ TEST_F(VkTest, RotatorModelMatchesTheReferenceAndFiniteDifferences) {
   auto loss = [&](const std::vector<double>& values) {
     const nn::RotatorReference r = model.forward_reference(values, x, a);
     double l = 0;
-    for (std::uint32_t k = 0; k < kSteps; ++k) l += dot(dimages[k], r.image[k].back()) + dot(dmasks[k], r.mask[k].back());
+    for (std::uint32_t k = 0; k < kSteps; ++k)
+      l += dot(dimages[k], r.image[k].back()) + dot(dmasks[k], r.mask[k].back());
     return l;
   };
   // fp32 against fp64 through up to 14 layers and 3 steps: relative L2 error below 1e-3; the

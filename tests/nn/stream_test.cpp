@@ -61,7 +61,8 @@ TEST_F(VkTest, StreamLaunchesFitTheWorkgroupCount) {
   rt::Context few(lowered("workgroup_count=7"));
   const auto got = run_all(few, 300001), want = reference(300001);
   for (std::size_t k = 0; k < want.size(); ++k)
-    for (std::uint32_t i = 0; i < 300001; i += 997) ASSERT_NEAR(got[k][i], want[k][i], 4e-7f * (1 + std::abs(want[k][i]))) << k;
+    for (std::uint32_t i = 0; i < 300001; i += 997)
+      ASSERT_NEAR(got[k][i], want[k][i], 4e-7f * (1 + std::abs(want[k][i]))) << k;
   expect_clean(few);
 }
 
@@ -91,7 +92,8 @@ TEST_F(VkTest, StreamLaunchesSplitBodyAndTail) {
   // Under a texel-buffer limit of 1, the storage build takes everything.
   rt::Context storage_only(lowered("texel_buffer_elements=1"));
   nn::Tensor y(storage_only, {50001}, "y");
-  for (const nn::StreamLaunch& l : nn::stream_launches(storage_only, {{rt::in(y.buffer())}}, 50001, 64)) EXPECT_FALSE(l.cpu);
+  for (const nn::StreamLaunch& l : nn::stream_launches(storage_only, {{rt::in(y.buffer())}}, 50001, 64))
+    EXPECT_FALSE(l.cpu);
   expect_clean(small);
   expect_clean(storage_only);
 }

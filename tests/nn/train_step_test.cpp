@@ -90,8 +90,8 @@ TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
   auto loss_and_grad = [&](const std::vector<double>& values, bool with_grad) {
     const auto outs = model.forward_reference(values, input);
     const HostLoss l = host_loss(config, outs.back(), masks_, volumes_, step.views());
-    return std::make_pair(l.loss, with_grad ? model.backward_reference(values, input, outs, l.dvolume, true)
-                                            : std::vector<double>{});
+    return std::make_pair(
+        l.loss, with_grad ? model.backward_reference(values, input, outs, l.dvolume, true) : std::vector<double>{});
   };
   const std::vector<double> theta_d(theta.begin(), theta.end());
   const auto [loss, grad] = loss_and_grad(theta_d, true);
@@ -101,9 +101,9 @@ TEST_F(TrainStepTest, GradientMatchesReferenceAndFiniteDifferences) {
   // rarely cross a ReLU kink or an argmax switch, but the loss (about 1e5 here) loses about
   // 3e-5 to rounding at that step: agreement to 3e-3 relative plus 5e-5 (measured: at most
   // 1.2e-3 relative). A wrong term would be off by far more.
-  expect_gradients_match(
-      p, device_grad, grad, [&](const std::vector<double>& v) { return loss_and_grad(v, false).first; }, theta_d, 500,
-      {1e-3, 3e-3, 5e-5});
+  expect_gradients_match(p, device_grad, grad,
+                         [&](const std::vector<double>& v) { return loss_and_grad(v, false).first; }, theta_d, 500,
+                         {1e-3, 3e-3, 5e-5});
 }
 
 // Two whole steps (gradient and Adam) on the device against the same two steps on the
@@ -239,7 +239,8 @@ TEST_F(TrainStepTest, ProjectedMasksAreTheVolumesProjections) {
       nn::sampling_grid(c.camera, c.depth_samples, c.mask_size, c.mask_size));
   const std::vector<float> got = ctx().download<float>(step.masks().buffer());
   ASSERT_EQ(got.size(), want.silhouettes.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], want.silhouettes[i], 5e-5) << i;  // float sample positions (perspective_projection_test)
+  for (std::size_t i = 0; i < got.size(); ++i)
+    ASSERT_NEAR(got[i], want.silhouettes[i], 5e-5) << i;  // float sample positions (perspective_projection_test)
   EXPECT_NE(std::vector<float>(got), masks_) << "the batch's masks were used";
 }
 
@@ -254,7 +255,8 @@ TEST_F(TrainStepTest, NonFiniteParametersAreFound) {
     rt::Context context(options);
     nn::PtnModel model(context, {16, 1});
     nn::TrainStep step(context, model, comb(true));
-    const std::vector<float> images(step.images().numel()), masks(step.masks().numel()), volumes(step.volumes().numel());
+    const std::vector<float> images(step.images().numel()), masks(step.masks().numel()),
+        volumes(step.volumes().numel());
     const nn::StepBatch batch{images, masks, volumes};
     const Parameters& p = model.parameters();
     std::vector<float> theta = spread_parameters(p, 61);

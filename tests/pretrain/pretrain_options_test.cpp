@@ -35,7 +35,8 @@ TEST(PretrainOptions, ChecksAndRoundTripsThroughJson) {
   const PretrainOptions back = PretrainOptions::from_json(o.to_json());
   EXPECT_EQ(back.to_json(), o.to_json());
   EXPECT_EQ(back.stage_steps(), (std::vector<std::uint64_t>{7, 9}));
-  for (auto bad : {std::vector<std::uint32_t>{2, 2}, std::vector<std::uint32_t>{0, 1}, std::vector<std::uint32_t>{1, 65}}) {
+  for (auto bad :
+       {std::vector<std::uint32_t>{2, 2}, std::vector<std::uint32_t>{0, 1}, std::vector<std::uint32_t>{1, 65}}) {
     PretrainOptions b = o;
     b.curriculum = bad;
     EXPECT_THROW(b.validate(), std::invalid_argument);

@@ -78,7 +78,8 @@ class PretrainBatchTest : public ::testing::Test {
       r.volume = data::Volume(32);
       for (std::uint32_t v = 0; v < 6; ++v) {
         data::Image im(64, 64, 3);
-        for (std::size_t i = 0; i < im.pixels.size(); ++i) im.pixels[i] = static_cast<std::uint8_t>(100 * o + 10 * v + i % 3);
+        for (std::size_t i = 0; i < im.pixels.size(); ++i)
+          im.pixels[i] = static_cast<std::uint8_t>(100 * o + 10 * v + i % 3);
         data::Image m(32, 32, 1);
         for (std::uint32_t y = 0; y < 32; ++y)
           for (std::uint32_t x = 0; x < 32; ++x) *m.at(y, x) = static_cast<std::uint8_t>(x < 16 ? 51 * v : 0);
@@ -102,7 +103,9 @@ TEST_F(PretrainBatchTest, FillsStartImagesActionsAndTargetsAlongTheWalk) {
   ASSERT_EQ(b.images.size(), B * image);
   ASSERT_EQ(b.target_images.size(), 2 * B * image);
   ASSERT_EQ(b.target_masks.size(), 2 * B * plane);
-  auto pixel = [](std::uint32_t o, std::uint32_t v, std::uint32_t c) { return (100.0f * o + 10.0f * v + c) / 255.0f * 2 - 1; };
+  auto pixel = [](std::uint32_t o, std::uint32_t v, std::uint32_t c) {
+    return (100.0f * o + 10.0f * v + c) / 255.0f * 2 - 1;
+  };
   EXPECT_FLOAT_EQ(b.images[0], pixel(1, 0, 0));
   EXPECT_FLOAT_EQ(b.images[image + plane], pixel(0, 0, 1));  // object 0, channel 1 (the image is planar)
   // Step k of object b at [k][b]: object 1 turns to views 1, 2; object 0 to views 5, 4.

@@ -71,8 +71,8 @@ TEST(TrainOptions, PresetsValidationAndJson) {
 TEST(TrainOptions, JsonNumbersMustFitTheirFields) {
   const nlohmann::json good = TrainOptions{}.to_json();
   const std::pair<const char*, nlohmann::json> cases[] = {
-      {"depth_samples", 6.666664666662e15}, {"f_dim", -1}, {"batch", 2.5}, {"steps", "10"},
-      {"seed", -3}, {"eval_objects", 4294967296u}, {"lr", 1e300}, {"minutes", true},
+      {"depth_samples", 6.666664666662e15}, {"f_dim", -1}, {"batch", 2.5},    {"steps", "10"}, {"seed", -3},
+      {"eval_objects", 4294967296u},        {"lr", 1e300}, {"minutes", true},
   };
   for (const auto& [key, value] : cases) {
     nlohmann::json j = good;

@@ -16,7 +16,9 @@ constexpr std::uint32_t kN = 10007;  // not a multiple of any workgroup size
 
 class GraphTest : public VkTest {
  protected:
-  rt::Buffer floats(std::uint32_t n, const char* name) { return ctx().buffer(n * sizeof(float), rt::MemoryKind::Device, name); }
+  rt::Buffer floats(std::uint32_t n, const char* name) {
+    return ctx().buffer(n * sizeof(float), rt::MemoryKind::Device, name);
+  }
 };
 
 // y = 0.5, then y += 2x ten times: every axpy reads what the previous one wrote.

@@ -14,9 +14,7 @@ BufferUse use(std::uint64_t buffer, Access a, std::uint64_t begin = 0, std::uint
   return {buffer, begin, end, a, stage};
 }
 
-Barrier add(HazardTracker& t, std::initializer_list<BufferUse> uses) {
-  return t.add(std::vector<BufferUse>(uses));
-}
+Barrier add(HazardTracker& t, std::initializer_list<BufferUse> uses) { return t.add(std::vector<BufferUse>(uses)); }
 
 TEST(Hazards, ReadAfterWriteNeedsAMemoryBarrier) {
   HazardTracker t(kCompute);

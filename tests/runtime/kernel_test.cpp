@@ -95,20 +95,26 @@ TEST_F(VkTest, LaunchesAreCheckedAgainstTheShader) {
   rt::Buffer x = ctx().buffer(256, rt::MemoryKind::Device, "x"), y = ctx().buffer(256, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx());
   const shader::ConvPush push{};
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::out(x), rt::in(x), rt::inout(y)}, push); })
-                .find("binding 0 (Input0): passed as out() but the shader declares it readonly"),
+  EXPECT_NE(error_of([&] {
+              g.dispatch(k, {1, 1, 1}, {rt::out(x), rt::in(x), rt::inout(y)}, push);
+            }).find("binding 0 (Input0): passed as out() but the shader declares it readonly"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::in(y)}, push); }).find("read-write"),
+  EXPECT_NE(error_of([&] {
+              g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::in(y)}, push);
+            }).find("read-write"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x)}, push); }).find("1 buffers given, the shader binds 3"),
+  EXPECT_NE(error_of([&] {
+              g.dispatch(k, {1, 1, 1}, {rt::in(x)}, push);
+            }).find("1 buffers given, the shader binds 3"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::inout(y)}, 1.0f); })
-                .find("push constants of 4 bytes given, the shader declares " +
-                      std::to_string(sizeof(shader::ConvPush))),
+  EXPECT_NE(error_of([&] {
+              g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(x), rt::inout(y)}, 1.0f);
+            }).find("push constants of 4 bytes given, the shader declares " + std::to_string(sizeof(shader::ConvPush))),
             std::string::npos);
   if (const auto align = ctx().limits().min_storage_buffer_offset_alignment; align >= 8) {
-    EXPECT_NE(error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x.view(align / 2, 64)), rt::in(x), rt::inout(y)}, push); })
-                  .find("minStorageBufferOffsetAlignment"),
+    EXPECT_NE(error_of([&] {
+                g.dispatch(k, {1, 1, 1}, {rt::in(x.view(align / 2, 64)), rt::in(x), rt::inout(y)}, push);
+              }).find("minStorageBufferOffsetAlignment"),
               std::string::npos);
   }
   EXPECT_NE(error_of([&] { nn::axpy(g, 1.0f, x, y, 65); }).find("axpy: x holds 64 floats, 65 needed"),
@@ -122,8 +128,9 @@ TEST_F(VkTest, TexelBufferViewsAreCheckedAgainstTheDeviceLimits) {
   rt::Buffer w = ctx().buffer(256, rt::MemoryKind::Device, "w"), y = ctx().buffer(256, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx());
   const shader::ConvPush push{};
-  const std::string msg =
-      error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(w), rt::in(w.view(0, 64)), rt::in(w), rt::out(y)}, push); });
+  const std::string msg = error_of([&] {
+    g.dispatch(k, {1, 1, 1}, {rt::in(w), rt::in(w.view(0, 64)), rt::in(w), rt::out(y)}, push);
+  });
   EXPECT_NE(msg.find("binding 0 (weight): a texel-buffer view of 256 bytes"), std::string::npos) << msg;
   EXPECT_NE(msg.find("at most 16 texels of 4 bytes (maxTexelBufferElements)"), std::string::npos) << msg;
   EXPECT_FALSE(rt::fits_texel_view(ctx().limits(), w.view()));

@@ -7,9 +7,9 @@
 #include "nn/fill.h"
 #include "nn/linear.h"
 #include "nn/reduce_sum.h"
+#include "ptn_nn_shaders.h"
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
-#include "ptn_nn_shaders.h"
 #include "shaders/axpy.h"
 #include "tests/vk_test.h"
 
@@ -87,8 +87,9 @@ TEST(Limits, ViewLargerThanStorageBufferRangeIsRejected) {
   rt::Buffer x = ctx.buffer(8192, rt::MemoryKind::Device, "x"), y = ctx.buffer(8192, rt::MemoryKind::Device, "y");
   rt::Graph g(ctx);
   const rt::Kernel& k = ctx.kernel(shaders::axpy);
-  const std::string msg =
-      error_of([&] { g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(y), rt::out(y)}, shader::AxpyPush{2048, 1}); });
+  const std::string msg = error_of([&] {
+    g.dispatch(k, {1, 1, 1}, {rt::in(x), rt::in(y), rt::out(y)}, shader::AxpyPush{2048, 1});
+  });
   EXPECT_NE(msg.find("kernel 'axpy' binding 0"), std::string::npos) << msg;
   EXPECT_NE(msg.find("a view of 8192 bytes exceeds"), std::string::npos) << msg;
   EXPECT_NE(msg.find("maxStorageBufferRange"), std::string::npos) << msg;
@@ -147,9 +148,10 @@ TEST(Limits, GemmSumsAreSplitUnderALoweredLoopLimit) {
     if (v == nn::GemmVariant::Columns) {
       EXPECT_EQ(g.node_count(), 20u);  // parts of 5 k: one k per iteration
     }
-    EXPECT_LT(rel_l2(ctx.download<float>(ty.buffer()),
-                     nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::Activation::Tanh)),
-              1e-6);
+    EXPECT_LT(
+        rel_l2(ctx.download<float>(ty.buffer()),
+               nn::linear_forward_reference(to_double(x), xs, to_double(w), ws, to_double(b), nn::Activation::Tanh)),
+        1e-6);
   }
   EXPECT_TRUE(ctx.instance().take_validation_messages().empty());
 }

@@ -56,8 +56,8 @@ class StrictSax {
   }
   bool key(std::string& k) {
     if (!keys_.back().insert(k).second) {
-      problem = "duplicate key " + quote_name(k) + (keys_.size() == 1 ? std::string(" in the header")
-                                                                  : " in the entry of " + quote_name(root_key_));
+      problem = "duplicate key " + quote_name(k) +
+                (keys_.size() == 1 ? std::string(" in the header") : " in the entry of " + quote_name(root_key_));
       return false;
     }
     if (keys_.size() == 1) root_key_ = k;

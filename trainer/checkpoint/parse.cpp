@@ -43,8 +43,8 @@ Entry parse_entry(const std::string& key, const json& v, std::uint64_t data_size
   if (!dtype.is_string()) throw CheckpointError(what + ": dtype is " + dtype.type_name() + ", expected a string");
   e.dtype = find_dtype(dtype.get_ref<const std::string&>());
   if (e.dtype == nullptr)
-    throw CheckpointError(what + ": unknown dtype " + quote_name(dtype.get_ref<const std::string&>()) + " (known: " +
-                          known_dtypes() + ")");
+    throw CheckpointError(what + ": unknown dtype " + quote_name(dtype.get_ref<const std::string&>()) +
+                          " (known: " + known_dtypes() + ")");
 
   const json& shape = v["shape"];
   if (!shape.is_array()) throw CheckpointError(what + ": shape is " + shape.type_name() + ", expected an array");
@@ -57,8 +57,7 @@ Entry parse_entry(const std::string& key, const json& v, std::uint64_t data_size
   const json& offsets = v["data_offsets"];
   if (!offsets.is_array() || offsets.size() != 2 || !offsets[0].is_number_unsigned() ||
       !offsets[1].is_number_unsigned())
-    throw CheckpointError(what + ": data_offsets is " + brief(offsets) +
-                          ", expected [begin, end] of integers >= 0");
+    throw CheckpointError(what + ": data_offsets is " + brief(offsets) + ", expected [begin, end] of integers >= 0");
   e.begin = offsets[0].get<std::uint64_t>();
   e.end = offsets[1].get<std::uint64_t>();
   // Built with append: GCC 12 warns falsely (-Wrestrict) about "[" + std::to_string(...).
@@ -123,16 +122,15 @@ Checkpoint parse_checkpoint(std::span<const std::uint8_t> bytes, const std::stri
 
   // The data section must be tiled exactly: sorted by offsets, each tensor starts where the
   // previous one ended, and the last one ends at the end of the file.
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return a.begin != b.begin ? a.begin < b.begin : a.end < b.end;
-  });
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry& a, const Entry& b) { return a.begin != b.begin ? a.begin < b.begin : a.end < b.end; });
   std::uint64_t covered = 0;
   const Entry* previous = nullptr;
   for (const Entry& e : entries) {
     if (e.begin < covered)
-      throw fail("tensor " + quote_name(*e.name) + " at bytes " + std::to_string(e.begin) + ".." + std::to_string(e.end) +
-                 " overlaps tensor " + quote_name(*previous->name) + " at " + std::to_string(previous->begin) + ".." +
-                 std::to_string(previous->end));
+      throw fail("tensor " + quote_name(*e.name) + " at bytes " + std::to_string(e.begin) + ".." +
+                 std::to_string(e.end) + " overlaps tensor " + quote_name(*previous->name) + " at " +
+                 std::to_string(previous->begin) + ".." + std::to_string(previous->end));
     if (e.begin > covered)
       throw fail("data bytes " + std::to_string(covered) + ".." + std::to_string(e.begin) +
                  " belong to no tensor (gap before " + quote_name(*e.name) + ")");
@@ -147,7 +145,8 @@ Checkpoint parse_checkpoint(std::span<const std::uint8_t> bytes, const std::stri
     TensorData t;
     t.dtype = std::string(e.dtype->name);
     t.shape = e.shape;
-    t.bytes.assign(data.begin() + static_cast<std::ptrdiff_t>(e.begin), data.begin() + static_cast<std::ptrdiff_t>(e.end));
+    t.bytes.assign(data.begin() + static_cast<std::ptrdiff_t>(e.begin),
+                   data.begin() + static_cast<std::ptrdiff_t>(e.end));
     c.tensors.emplace(*e.name, std::move(t));
   }
   return c;

@@ -17,9 +17,9 @@ inline constexpr std::uint64_t kMaxHeaderBytes = 100'000'000;
 
 // A checkpoint laid out for writing: the length and header, then the tensors in data order.
 struct EncodedHeader {
-  std::vector<std::uint8_t> prefix;        // 8-byte N and the padded JSON header
-  std::vector<const TensorData*> order;    // the tensors whose bytes follow, in this order
-  std::uint64_t data_bytes = 0;            // sum of their byte counts
+  std::vector<std::uint8_t> prefix;      // 8-byte N and the padded JSON header
+  std::vector<const TensorData*> order;  // the tensors whose bytes follow, in this order
+  std::uint64_t data_bytes = 0;          // sum of their byte counts
 };
 
 // Validates `c` (names, dtypes, byte counts, UTF-8) and lays it out as the reference writer

@@ -13,9 +13,9 @@ namespace ptn::ckpt {
 
 // One tensor as stored: the bytes are kept raw, so any dtype round-trips bit for bit.
 struct TensorData {
-  std::string dtype;                  // a safetensors dtype, e.g. "F32"
-  std::vector<std::uint64_t> shape;   // row-major, outermost first; [] is a scalar
-  std::vector<std::uint8_t> bytes;    // little-endian elements
+  std::string dtype;                 // a safetensors dtype, e.g. "F32"
+  std::vector<std::uint64_t> shape;  // row-major, outermost first; [] is a scalar
+  std::vector<std::uint8_t> bytes;   // little-endian elements
 
   // An F32 tensor holding `values` bit for bit (NaN payloads included); throws when the
   // shape's element count is not values.size().

@@ -11,8 +11,8 @@
 namespace ptn::out {
 namespace {
 
-constexpr std::uint32_t kMaxSize = 512;              // 128 MiB of voxels
-constexpr std::size_t kMaxHeader = 4096;             // real headers are ~60 bytes
+constexpr std::uint32_t kMaxSize = 512;   // 128 MiB of voxels
+constexpr std::size_t kMaxHeader = 4096;  // real headers are ~60 bytes
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 28;
 
 // The cube side of a flat N^3 volume, or 0 if the size is not a cube.
@@ -69,9 +69,9 @@ std::vector<std::uint8_t> encode_binvox(const data::Volume& volume) {
     throw ExportError("binvox: volume must be N^3 voxels with N >= 2");
   const double nd = n;
   const double t = -nd / (nd - 1), s = 2 * nd / (nd - 1);
-  const std::string header = "#binvox 1\ndim " + std::to_string(n) + " " + std::to_string(n) + " " +
-                             std::to_string(n) + "\ntranslate " + number(t) + " " + number(t) + " " + number(t) +
-                             "\nscale " + number(s) + "\ndata\n";
+  const std::string header = "#binvox 1\ndim " + std::to_string(n) + " " + std::to_string(n) + " " + std::to_string(n) +
+                             "\ntranslate " + number(t) + " " + number(t) + " " + number(t) + "\nscale " + number(s) +
+                             "\ndata\n";
   std::vector<std::uint8_t> out(header.begin(), header.end());
   // Run-length pairs (value, count 1..255) in binvox order: x, then z, then y fastest.
   std::uint8_t value = 0, count = 0;

@@ -16,9 +16,7 @@ namespace {
 using Ivec = std::array<int, 3>;
 Ivec corner(int code) { return {code & 1, (code >> 1) & 1, (code >> 2) & 1}; }
 Ivec sub(Ivec a, Ivec b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Ivec cross(Ivec a, Ivec b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+Ivec cross(Ivec a, Ivec b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 int dot(Ivec a, Ivec b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // The Kuhn split: tetrahedron t walks from corner 0 to corner 7 along axes kPerms[t][0], [1], [2].
@@ -136,8 +134,9 @@ class Marcher {
   std::uint32_t vertex(Edge e, Ivec base, const std::array<float, 8>& v) {
     const Ivec lo = corner(e.first);
     const std::uint64_t stride = n_ + 2;
-    const std::uint64_t cell = (std::uint64_t(base[0] + lo[0] + 1) * stride + std::uint64_t(base[1] + lo[1] + 1)) *
-                                   stride + std::uint64_t(base[2] + lo[2] + 1);
+    const std::uint64_t cell =
+        (std::uint64_t(base[0] + lo[0] + 1) * stride + std::uint64_t(base[1] + lo[1] + 1)) * stride +
+        std::uint64_t(base[2] + lo[2] + 1);
     const auto [it, fresh] = ids_.try_emplace(cell * 8 + std::uint64_t(e.second ^ e.first),
                                               static_cast<std::uint32_t>(mesh_.vertices.size()));
     if (fresh) {

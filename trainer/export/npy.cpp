@@ -12,9 +12,9 @@ namespace ptn::out {
 namespace {
 
 constexpr std::string_view kMagic = "\x93NUMPY";
-constexpr std::size_t kAlign = 64;                      // numpy aligns the data to 64 bytes
-constexpr std::size_t kMaxAxes = 32;                    // numpy's own limit (NPY_MAXDIMS)
-constexpr std::size_t kNpyMaxHeader = 1 << 16;             // real headers are ~100 bytes
+constexpr std::size_t kAlign = 64;              // numpy aligns the data to 64 bytes
+constexpr std::size_t kMaxAxes = 32;            // numpy's own limit (NPY_MAXDIMS)
+constexpr std::size_t kNpyMaxHeader = 1 << 16;  // real headers are ~100 bytes
 constexpr std::size_t kNpyMaxFileBytes = std::size_t{1} << 30;
 
 std::string shape_text(std::span<const std::size_t> shape) {
@@ -29,12 +29,10 @@ class HeaderParser {
  public:
   HeaderParser(std::string_view text, const std::string& name) : text_(text), name_(name) {}
 
-  [[noreturn]] void fail(const std::string& why) const {
-    throw ExportError(name_ + ": bad .npy header: " + why);
-  }
+  [[noreturn]] void fail(const std::string& why) const { throw ExportError(name_ + ": bad .npy header: " + why); }
   void skip_space() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' ||
-                                   text_[pos_] == '\r'))
+    while (pos_ < text_.size() &&
+           (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r'))
       ++pos_;
   }
   // Consumes `c` (after spaces) if it is next.
@@ -181,8 +179,7 @@ std::vector<std::uint8_t> encode_npy(std::span<const float> values, std::span<co
   return encode(values, shape, "npy");
 }
 
-void write_npy(const std::filesystem::path& path, std::span<const float> values,
-               std::span<const std::size_t> shape) {
+void write_npy(const std::filesystem::path& path, std::span<const float> values, std::span<const std::size_t> shape) {
   write_file_bytes(path, encode(values, shape, path.string()));
 }
 
@@ -216,8 +213,8 @@ NpyArray decode_npy(std::span<const std::uint8_t> bytes, const std::string& name
   std::size_t count = 1;
   for (std::size_t n : h.shape) {
     // Bounded by the data present, so a huge shape cannot make us allocate.
-    if (n != 0 && count > data_bytes / n) throw ExportError(name + ": .npy shape " + shape_text(h.shape) +
-                                                            " needs more data than the file holds");
+    if (n != 0 && count > data_bytes / n)
+      throw ExportError(name + ": .npy shape " + shape_text(h.shape) + " needs more data than the file holds");
     count *= n;
   }
   if (count * elem != data_bytes)
@@ -236,8 +233,9 @@ NpyArray decode_npy(std::span<const std::uint8_t> bytes, const std::string& name
       const double d = std::bit_cast<double>(read_le(p, 8));
       // Out of float range is undefined behaviour for a cast: saturate to infinity explicitly.
       const double big = std::numeric_limits<float>::max();
-      a.values[i] = d > big ? std::numeric_limits<float>::infinity()
-                  : d < -big ? -std::numeric_limits<float>::infinity() : static_cast<float>(d);
+      a.values[i] = d > big    ? std::numeric_limits<float>::infinity()
+                    : d < -big ? -std::numeric_limits<float>::infinity()
+                               : static_cast<float>(d);
     } else {
       a.values[i] = h.descr == "|b1" ? float(p[0] != 0) : float(p[0]);
     }

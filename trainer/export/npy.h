@@ -22,8 +22,7 @@ struct NpyArray {
 std::vector<std::uint8_t> encode_npy(std::span<const float> values, std::span<const std::size_t> shape);
 
 // Writes encode_npy(values, shape) to path; errors name the path.
-void write_npy(const std::filesystem::path& path, std::span<const float> values,
-               std::span<const std::size_t> shape);
+void write_npy(const std::filesystem::path& path, std::span<const float> values, std::span<const std::size_t> shape);
 
 // Parses .npy bytes (versions 1.0, 2.0, 3.0; descr '<f4', '<f8', '|u1' or '|b1'; C order only);
 // `name` is the file the errors name. Never reads past `bytes`; allocates at most its size.

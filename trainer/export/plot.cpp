@@ -133,15 +133,16 @@ PlotLayout plot_layout(const PlotSpec& spec) {
     if (max_ticks == 2 || spacing >= widest_label(xt, s) + gap) break;
   }
   l.right = right;
-  if (l.right - l.left < 32) throw ExportError("plot: " + std::to_string(spec.width) + " pixels is too narrow for its labels");
+  if (l.right - l.left < 32)
+    throw ExportError("plot: " + std::to_string(spec.width) + " pixels is too narrow for its labels");
   l.x_lo = ax.lo, l.x_hi = ax.hi, l.y_lo = ay.lo, l.y_hi = ay.hi;
   l.x_ticks = xt, l.y_ticks = yt;
   return l;
 }
 
 Rgb series_color(std::size_t i) {
-  static constexpr Rgb kPalette[10] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
-                                       {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+  static constexpr Rgb kPalette[10] = {{31, 119, 180},  {255, 127, 14}, {44, 160, 44},   {214, 39, 40},
+                                       {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {127, 127, 127},
                                        {188, 189, 34},  {23, 190, 207}};
   return kPalette[i % 10];
 }
@@ -238,8 +239,8 @@ data::Image line_plot(const PlotSpec& spec) {
   if (!spec.title.empty())
     data::draw_text(img, mid_x - text_width(spec.title, 2 * s) / 2, kPad, spec.title, kText, 2 * s);
   if (!spec.x_label.empty())
-    data::draw_text(img, mid_x - text_width(spec.x_label, s) / 2, int(spec.height) - kPad - line, spec.x_label,
-                    kText, s);
+    data::draw_text(img, mid_x - text_width(spec.x_label, s) / 2, int(spec.height) - kPad - line, spec.x_label, kText,
+                    s);
   if (!spec.y_label.empty()) draw_text_up(img, kPad, mid_y - text_width(spec.y_label, s) / 2, spec.y_label, kText, s);
   return img;
 }

@@ -39,7 +39,7 @@ struct PlotSpec {
 
 // Where line_plot puts things, so that callers and tests can find a data point's pixel.
 struct PlotLayout {
-  int left = 0, top = 0, right = 0, bottom = 0;  // the plot area's pixel bounds, inclusive
+  int left = 0, top = 0, right = 0, bottom = 0;   // the plot area's pixel bounds, inclusive
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // the data values at its edges
   bool log_y = false;
   Ticks x_ticks, y_ticks;

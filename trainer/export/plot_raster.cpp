@@ -48,7 +48,10 @@ data::Image text_mask(std::string_view text, std::uint32_t scale) {
 }  // namespace
 
 Coverage::Coverage(int x0, int y0, int width, int height)
-    : x0_(x0), y0_(y0), width_(std::max(width, 0)), height_(std::max(height, 0)),
+    : x0_(x0),
+      y0_(y0),
+      width_(std::max(width, 0)),
+      height_(std::max(height, 0)),
       cover_(std::size_t(width_) * std::size_t(height_), 0.0f) {}
 
 void Coverage::segment(double xa, double ya, double xb, double yb, double width) {

@@ -9,8 +9,8 @@ namespace ptn::infer {
 
 std::vector<float> mean_shape(const data::Dataset& train) {
   if (train.size() == 0) throw InferError(train.path().string() + ": no objects for the mean shape");
-  const std::size_t n = std::size_t{train.info().voxel_resolution} * train.info().voxel_resolution *
-                        train.info().voxel_resolution;
+  const std::size_t n =
+      std::size_t{train.info().voxel_resolution} * train.info().voxel_resolution * train.info().voxel_resolution;
   std::vector<std::uint32_t> counts(n, 0);
   std::vector<std::uint8_t> v(n);
   for (std::size_t r = 0; r < train.size(); ++r) {

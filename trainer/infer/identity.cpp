@@ -7,8 +7,7 @@
 
 namespace ptn::infer {
 
-IdentityEncoder::IdentityEncoder(rt::Context& context, const nn::PtnModel& model)
-    : context_(context), model_(model) {
+IdentityEncoder::IdentityEncoder(rt::Context& context, const nn::PtnModel& model) : context_(context), model_(model) {
   const nn::ModelConfig& c = model.config();
   const std::uint32_t B = c.batch, f = c.f_dim;
   acts_.emplace_back(context, nn::Shape{B, f, 32, 32}, "id conv1");

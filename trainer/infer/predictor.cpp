@@ -1,6 +1,5 @@
 #include "trainer/infer/predictor.h"
 
-
 #include "trainer/infer/error.h"
 #include "trainer/run/model_io.h"
 
@@ -63,7 +62,8 @@ void check_validation(rt::Context& context) {
   if (!messages.empty()) {
     std::string first = messages.front();
     first = first.substr(0, first.find('\n'));  // one line
-    throw InferError("the validation layer reported " + std::to_string(messages.size()) + " problem(s); first: " + first);
+    throw InferError("the validation layer reported " + std::to_string(messages.size()) +
+                     " problem(s); first: " + first);
   }
 }
 

@@ -51,7 +51,8 @@ std::string iou_table(const IouTally& tally) {
   for (std::size_t m = 0; m < tally.methods().size(); ++m) {
     const std::string& name = tally.methods()[m].name;
     line = name + std::string(name_width - name.size(), ' ') + "  " + pad(fixed(tally.mean(m), 4), 8);
-    for (std::size_t i = 0; i < cats.size(); ++i) line += "  " + pad(fixed(tally.category_mean(m, cats[i]), 4), widths[i]);
+    for (std::size_t i = 0; i < cats.size(); ++i)
+      line += "  " + pad(fixed(tally.category_mean(m, cats[i]), 4), widths[i]);
     out += line + "\n";
   }
   std::string counts = "instances";
@@ -84,7 +85,8 @@ std::string iou_markdown(const IouTally& tally) {
   cell(out, std::to_string(tally.methods().empty() ? 0 : tally.count(0)));
   for (std::uint32_t c : cats) cell(out, std::to_string(tally.category_count(0, c)));
   out.append("\n\n");
-  for (const Method& m : tally.methods()) out.append("- `").append(m.name).append("`: ").append(m.description).append("\n");
+  for (const Method& m : tally.methods())
+    out.append("- `").append(m.name).append("`: ").append(m.description).append("\n");
   return out;
 }
 

@@ -11,7 +11,10 @@ double IouTally::Sum::mean() const {
 }
 
 IouTally::IouTally(std::vector<Method> methods, std::uint32_t views, std::vector<std::string> categories)
-    : methods_(std::move(methods)), views_(views), categories_(std::move(categories)), all_(methods_.size()),
+    : methods_(std::move(methods)),
+      views_(views),
+      categories_(std::move(categories)),
+      all_(methods_.size()),
       by_view_(methods_.size(), std::vector<Sum>(views)),
       by_category_(methods_.size(), std::vector<Sum>(categories_.size())) {}
 

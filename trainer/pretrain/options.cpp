@@ -39,9 +39,11 @@ std::vector<std::uint64_t> PretrainOptions::stage_steps() const {
 void PretrainOptions::validate() const {
   const std::vector<std::uint32_t> s = stages();
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == 0 || s[i] > 64) throw std::invalid_argument("--curriculum: " + std::to_string(s[i]) + " turns (1 to 64)");
+    if (s[i] == 0 || s[i] > 64)
+      throw std::invalid_argument("--curriculum: " + std::to_string(s[i]) + " turns (1 to 64)");
     if (i > 0 && s[i] <= s[i - 1])
-      throw std::invalid_argument("--curriculum must increase: " + std::to_string(s[i]) + " after " + std::to_string(s[i - 1]));
+      throw std::invalid_argument("--curriculum must increase: " + std::to_string(s[i]) + " after " +
+                                  std::to_string(s[i - 1]));
   }
   if (stage_batches().size() != s.size())
     throw std::invalid_argument("--batches: " + std::to_string(batches.size()) + " values for " +
@@ -53,13 +55,22 @@ void PretrainOptions::validate() const {
                                 " stages (give one for all, or one per stage)");
   if (!(lr_first > 0) || !(lr > 0) || !std::isfinite(lr_first) || !std::isfinite(lr))
     throw std::invalid_argument("--lr-first and --lr must be positive");
-  if (checkpoint_every == 0 || log_every == 0) throw std::invalid_argument("--checkpoint-every and --log-every must be positive");
+  if (checkpoint_every == 0 || log_every == 0)
+    throw std::invalid_argument("--checkpoint-every and --log-every must be positive");
 }
 
 nlohmann::json PretrainOptions::to_json() const {
-  return {{"data", data.string()}, {"f_dim", f_dim},   {"curriculum", stages()}, {"batches", stage_batches()},
-          {"steps", stage_steps()}, {"lr_first", lr_first}, {"lr", lr},      {"views", views},
-          {"seed", seed},           {"checkpoint_every", checkpoint_every}, {"log_every", log_every}};
+  return {{"data", data.string()},
+          {"f_dim", f_dim},
+          {"curriculum", stages()},
+          {"batches", stage_batches()},
+          {"steps", stage_steps()},
+          {"lr_first", lr_first},
+          {"lr", lr},
+          {"views", views},
+          {"seed", seed},
+          {"checkpoint_every", checkpoint_every},
+          {"log_every", log_every}};
 }
 
 PretrainOptions PretrainOptions::from_json(const nlohmann::json& j) {

@@ -38,7 +38,7 @@ struct LogEntry {
 };
 
 nlohmann::json to_json(const LogEntry& e) {
-  return {{"step", e.step}, {"stage", e.stage}, {"turns", e.turns}, {"loss", e.loss},
+  return {{"step", e.step},   {"stage", e.stage}, {"turns", e.turns},    {"loss", e.loss},
           {"image", e.image}, {"mask", e.mask},   {"seconds", e.seconds}};
 }
 
@@ -50,7 +50,8 @@ std::vector<LogEntry> read_log(const fs::path& path, std::uint64_t up_to) {
   while (std::getline(in, line)) {
     try {
       const nlohmann::json j = nlohmann::json::parse(line);
-      LogEntry e{j.at("step"), j.at("stage"), j.at("turns"), j.at("loss"), j.at("image"), j.at("mask"), j.at("seconds")};
+      LogEntry e{j.at("step"),  j.at("stage"), j.at("turns"),  j.at("loss"),
+                 j.at("image"), j.at("mask"),  j.at("seconds")};
       if (e.step <= up_to) out.push_back(e);
     } catch (const std::exception&) {
     }
@@ -89,7 +90,8 @@ void put_tile(data::Image& image, std::uint32_t row, std::uint32_t col, std::spa
     for (std::uint32_t x = 0; x < S; ++x)
       for (std::uint32_t c = 0; c < 3; ++c) {
         const float f = rgb ? (v[c * plane + y * S + x] + 1.0f) * 0.5f : v[y * S + x];
-        image.at(row * S + y, col * S + x)[c] = static_cast<std::uint8_t>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f));
+        image.at(row * S + y, col * S + x)[c] =
+            static_cast<std::uint8_t>(std::lround(std::clamp(f, 0.0f, 1.0f) * 255.0f));
       }
 }
 
@@ -119,7 +121,8 @@ std::vector<double> evaluate_stage(const fs::path& path, rt::Context& ctx, const
     put_tile(strip, 2 * b, 0, std::span(host.images).subspan(b * image, image), true);
     for (std::size_t i = 0; i < shown.size(); ++i) {
       const std::uint32_t k = shown[i] - 1, col = 1 + 2 * static_cast<std::uint32_t>(i);
-      const std::vector<float> pi = ctx.download<float>(model.image(k).buffer()), pm = ctx.download<float>(model.mask(k).buffer());
+      const std::vector<float> pi = ctx.download<float>(model.image(k).buffer()),
+                               pm = ctx.download<float>(model.mask(k).buffer());
       put_tile(strip, 2 * b, col, std::span(pi).subspan(b * image, image), true);
       put_tile(strip, 2 * b, col + 1, std::span(host.target_images).subspan((k * B + b) * image, image), true);
       put_tile(strip, 2 * b + 1, col, std::span(pm).subspan(b * plane, plane), false);
@@ -199,8 +202,8 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
   data::Rng rng(rng_state);
   run::catch_stop_signals();
   std::printf("pre-training %s: f_dim %u, curriculum", run_dir.string().c_str(), o.f_dim);
-  for (std::size_t s = 0; s < stages.size(); ++s) std::printf(" RNN-%u (batch %u, %llu steps)", stages[s], batches[s],
-                                                              static_cast<unsigned long long>(steps[s]));
+  for (std::size_t s = 0; s < stages.size(); ++s)
+    std::printf(" RNN-%u (batch %u, %llu steps)", stages[s], batches[s], static_cast<unsigned long long>(steps[s]));
   std::printf(", on %s\n", ctx.info().name.c_str());
   Progress progress("pretrain", total - std::min(start, total), "steps");
   const auto t0 = Clock::now();
@@ -222,8 +225,11 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
     else if (resume)  // Adam's moments only in the middle of a stage: each stage starts them afresh
       run::load_parameters(ctx, model.parameters(), resumed, first > 0);
     else
-      ctx.upload(model.parameters().all_values().view, model.parameters().initial_values(o.seed, nn::Parameters::Init::He));
-    const auto draw = [&] { return run::draw_pretrain_batch(rng, static_cast<std::uint32_t>(train_set.size()), walks[s], B); };
+      ctx.upload(model.parameters().all_values().view,
+                 model.parameters().initial_values(o.seed, nn::Parameters::Init::He));
+    const auto draw = [&] {
+      return run::draw_pretrain_batch(rng, static_cast<std::uint32_t>(train_set.size()), walks[s], B);
+    };
     run::PretrainHostBatch host = run::fill_pretrain_batch(train_set, walks[s], draw());
     for (std::uint64_t t = first; t < steps[s]; ++t) {
       // The next batch is drawn here, in step order, and filled on a host thread while the
@@ -232,7 +238,8 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
       const std::uint64_t rng_after = rng.state();
       std::future<run::PretrainHostBatch> next;
       if (t + 1 < steps[s])
-        next = std::async(std::launch::async, [&, samples = draw()] { return run::fill_pretrain_batch(train_set, walks[s], samples); });
+        next = std::async(std::launch::async,
+                          [&, samples = draw()] { return run::fill_pretrain_batch(train_set, walks[s], samples); });
       const nn::PretrainLosses l = step.run(static_cast<std::uint32_t>(t + 1), host.view());
       const std::uint64_t g = offset + t + 1;
       if (!std::isfinite(l.total()) || !l.parameters_finite) {
@@ -241,7 +248,12 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
                      static_cast<unsigned long long>(g));
         return 1;
       }
-      LogEntry e{g, static_cast<std::uint32_t>(s + 1), K, l.total(), 0, 0,
+      LogEntry e{g,
+                 static_cast<std::uint32_t>(s + 1),
+                 K,
+                 l.total(),
+                 0,
+                 0,
                  seconds_before + std::chrono::duration<double>(Clock::now() - t0).count()};
       for (std::uint32_t k = 0; k < K; ++k) {
         e.image += l.image[k];
@@ -278,8 +290,8 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
     record_mask_iou(run_dir / "mask_iou.json", s + 1, K, iou);
   }
   progress.finish();
-  std::printf("run %s: %llu steps; checkpoints, log.jsonl, loss.png, mask_iou.json and a strip per stage\n", run_dir.string().c_str(),
-              static_cast<unsigned long long>(total));
+  std::printf("run %s: %llu steps; checkpoints, log.jsonl, loss.png, mask_iou.json and a strip per stage\n",
+              run_dir.string().c_str(), static_cast<unsigned long long>(total));
   return 0;
 }
 

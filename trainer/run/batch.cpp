@@ -8,7 +8,8 @@ namespace ptn::run {
 
 std::vector<Sample> draw_samples(data::Rng& rng, std::uint32_t records, std::span<const std::uint32_t> input_views,
                                  std::uint32_t batch) {
-  if (records == 0 || input_views.empty()) throw std::invalid_argument("draw_samples: no objects or no views to draw from");
+  if (records == 0 || input_views.empty())
+    throw std::invalid_argument("draw_samples: no objects or no views to draw from");
   std::vector<Sample> out;
   for (std::uint32_t i = 0; i < batch; ++i) {
     const std::uint32_t record = rng.below(records);

@@ -72,8 +72,7 @@ ckpt::Checkpoint read_model_checkpoint(const std::filesystem::path& path) {
 
 std::uint32_t checkpoint_f_dim(const ckpt::Checkpoint& c, const std::string& name) {
   const auto it = c.metadata.find(kFormatKey);
-  if (it == c.metadata.end())
-    throw rt::Error(name + ": not a PTN model checkpoint (no '" + kFormatKey + "' metadata)");
+  if (it == c.metadata.end()) throw rt::Error(name + ": not a PTN model checkpoint (no '" + kFormatKey + "' metadata)");
   if (it->second != "ptn-checkpoint 1")
     throw rt::Error(name + ": unsupported checkpoint format '" + it->second + "' (this reads 'ptn-checkpoint 1')");
   const std::string& text = c.meta(kFDimKey);

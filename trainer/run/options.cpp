@@ -68,7 +68,8 @@ std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t s
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used != item.size() || item.empty()) throw std::invalid_argument("--views: '" + item + "' is not a view index");
+      if (used != item.size() || item.empty())
+        throw std::invalid_argument("--views: '" + item + "' is not a view index");
       if (k >= stored)
         throw std::invalid_argument("--views: view " + item + " is not among the " + std::to_string(stored) +
                                     " views of the dataset");
@@ -80,7 +81,8 @@ std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t s
 }
 
 void TrainOptions::validate() const {
-  if (loss != "proj" && loss != "comb" && loss != "vol") throw std::invalid_argument("--loss must be proj, comb or vol");
+  if (loss != "proj" && loss != "comb" && loss != "vol")
+    throw std::invalid_argument("--loss must be proj, comb or vol");
   if (init != "he" && init != "tf") throw std::invalid_argument("--init must be he or tf");
   if (silhouettes != "rendered" && silhouettes != "projected")
     throw std::invalid_argument("--silhouettes must be rendered or projected");
@@ -101,12 +103,29 @@ void TrainOptions::validate() const {
 }
 
 nlohmann::json TrainOptions::to_json() const {
-  return {{"data", data.string()}, {"f_dim", f_dim}, {"batch", batch}, {"loss", loss},
-          {"lambda_proj", lambda_proj}, {"lambda_vol", lambda_vol}, {"silhouettes", silhouettes},
-          {"views", views}, {"train_encoder", train_encoder}, {"encoder", encoder.string()}, {"init", init}, {"output_bias", output_bias}, {"lr", lr}, {"weight_decay", weight_decay},
-          {"decoupled_decay", decoupled_decay}, {"depth_samples", depth_samples}, {"steps", steps},
-          {"seed", seed}, {"minutes", minutes}, {"eval_every", eval_every},
-          {"checkpoint_every", checkpoint_every}, {"log_every", log_every}, {"eval_objects", eval_objects}};
+  return {{"data", data.string()},
+          {"f_dim", f_dim},
+          {"batch", batch},
+          {"loss", loss},
+          {"lambda_proj", lambda_proj},
+          {"lambda_vol", lambda_vol},
+          {"silhouettes", silhouettes},
+          {"views", views},
+          {"train_encoder", train_encoder},
+          {"encoder", encoder.string()},
+          {"init", init},
+          {"output_bias", output_bias},
+          {"lr", lr},
+          {"weight_decay", weight_decay},
+          {"decoupled_decay", decoupled_decay},
+          {"depth_samples", depth_samples},
+          {"steps", steps},
+          {"seed", seed},
+          {"minutes", minutes},
+          {"eval_every", eval_every},
+          {"checkpoint_every", checkpoint_every},
+          {"log_every", log_every},
+          {"eval_objects", eval_objects}};
 }
 
 TrainOptions TrainOptions::from_json(const nlohmann::json& j) {

@@ -13,23 +13,23 @@
 namespace ptn::run {
 
 struct TrainOptions {
-  std::filesystem::path data;              // dataset directory (train.ptnd, val.ptnd, ...)
-  std::uint32_t f_dim = 64, batch = 6;     // model width, objects per step
-  std::string loss = "proj";               // proj (PTN-Proj), comb (PTN-Comb), vol (CNN-Vol)
-  float lambda_proj = -1, lambda_vol = -1; // explicit weights; negative: from `loss`
-  std::string silhouettes = "rendered";    // rendered masks, or "projected" ground truth
-  std::string views = "all";               // all, narrow (0..105 degrees), sparse (every 45), or "0,3,6"
+  std::filesystem::path data;               // dataset directory (train.ptnd, val.ptnd, ...)
+  std::uint32_t f_dim = 64, batch = 6;      // model width, objects per step
+  std::string loss = "proj";                // proj (PTN-Proj), comb (PTN-Comb), vol (CNN-Vol)
+  float lambda_proj = -1, lambda_vol = -1;  // explicit weights; negative: from `loss`
+  std::string silhouettes = "rendered";     // rendered masks, or "projected" ground truth
+  std::string views = "all";                // all, narrow (0..105 degrees), sparse (every 45), or "0,3,6"
   bool train_encoder = true;
-  std::filesystem::path encoder;           // a checkpoint to take the encoder from; empty: initialised
-  std::string init = "tf";                 // tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))
-  float output_bias = 0;                   // initial logit of every voxel (decoder.deconv3.bias)
+  std::filesystem::path encoder;  // a checkpoint to take the encoder from; empty: initialised
+  std::string init = "tf";        // tf (the TensorFlow PTN's std 0.02) or he (sqrt(2 / fan_in))
+  float output_bias = 0;          // initial logit of every voxel (decoder.deconv3.bias)
   float lr = 1e-4f, weight_decay = 1e-3f;
-  bool decoupled_decay = false;            // AdamW instead of the original's L2
-  std::uint32_t depth_samples = 64;        // projector D' (docs/data.md)
+  bool decoupled_decay = false;      // AdamW instead of the original's L2
+  std::uint32_t depth_samples = 64;  // projector D' (docs/data.md)
   std::uint64_t steps = 10000, seed = 1;
-  double minutes = 0;                      // stop after this long (0: no limit); checkpointed
+  double minutes = 0;  // stop after this long (0: no limit); checkpointed
   std::uint64_t eval_every = 500, checkpoint_every = 1000, log_every = 10;
-  std::uint32_t eval_objects = 64;         // validation objects per evaluation (0: all)
+  std::uint32_t eval_objects = 64;  // validation objects per evaluation (0: all)
 
   // The (lambda_proj, lambda_vol) pair in effect.
   std::pair<float, float> lambdas() const;

@@ -28,9 +28,8 @@ ViewWalks::ViewWalks(std::span<const nn::View> stored, std::vector<std::uint32_t
     : turns_(turns) {
   for (std::uint32_t k : allowed)
     if (k >= stored.size()) throw std::invalid_argument("view " + std::to_string(k) + " is not a stored view");
-  std::sort(allowed.begin(), allowed.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return stored[a].azimuth < stored[b].azimuth;
-  });
+  std::sort(allowed.begin(), allowed.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return stored[a].azimuth < stored[b].azimuth; });
   allowed.erase(std::unique(allowed.begin(), allowed.end()), allowed.end());
   std::vector<double> az;
   for (std::uint32_t k : allowed) az.push_back(stored[k].azimuth);

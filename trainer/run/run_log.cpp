@@ -22,7 +22,8 @@ std::vector<LogLine> read_log(const fs::path& path, std::uint64_t up_to) {
     l.step = j["step"].get<std::uint64_t>();
     if (l.step > up_to) continue;  // logged after the checkpoint we resume from
     auto num = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
-    l.loss = num("loss"), l.proj = num("proj"), l.vol = num("vol"), l.val_iou = num("val_iou"), l.seconds = num("seconds");
+    l.loss = num("loss"), l.proj = num("proj"), l.vol = num("vol"), l.val_iou = num("val_iou"),
+    l.seconds = num("seconds");
     out.push_back(l);
   }
   return out;
@@ -89,7 +90,8 @@ void write_loss_curve(const fs::path& path, const std::vector<LogLine>& log) {
     const data::Image lower = out::line_plot(s2);
     data::Image both(image.width, image.height + lower.height, 3);
     std::copy(image.pixels.begin(), image.pixels.end(), both.pixels.begin());
-    std::copy(lower.pixels.begin(), lower.pixels.end(), both.pixels.begin() + static_cast<std::ptrdiff_t>(image.pixels.size()));
+    std::copy(lower.pixels.begin(), lower.pixels.end(),
+              both.pixels.begin() + static_cast<std::ptrdiff_t>(image.pixels.size()));
     image = std::move(both);
   }
   data::write_png(path, image);

@@ -128,7 +128,8 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
                model.initial_values(o.seed, o.init == "tf" ? nn::Parameters::Init::Tf : nn::Parameters::Init::He,
                                     o.output_bias));
     if (!o.encoder.empty()) {  // a resumed run has it in its checkpoint already
-      const std::vector<std::string> took = load_encoder(ctx, model, read_model_checkpoint(o.encoder), o.encoder.string());
+      const std::vector<std::string> took =
+          load_encoder(ctx, model, read_model_checkpoint(o.encoder), o.encoder.string());
       std::string names;
       for (const std::string& n : took) names += (names.empty() ? "" : ", ") + n;
       std::printf("encoder from %s: %s\n", o.encoder.string().c_str(), names.c_str());
@@ -157,10 +158,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   };
 
   catch_stop_signals();
-  std::printf("training %s: PTN f_dim %u, %llu parameters, batch %u x %zu views, loss %s (%g/%g), %s silhouettes, on %s\n",
-              run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
-              tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(),
-              ctx.info().name.c_str());
+  std::printf(
+      "training %s: PTN f_dim %u, %llu parameters, batch %u x %zu views, loss %s (%g/%g), %s silhouettes, on %s\n",
+      run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
+      tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(), ctx.info().name.c_str());
   Progress progress("train", o.steps - start_step, "steps");
   const auto t0 = Clock::now();
   const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
@@ -208,9 +209,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     in_flight.pop_front();
     if (!std::isfinite(losses.total()) || !losses.parameters_finite) {
       const std::string what = !std::isfinite(losses.total()) ? "the loss is " + std::to_string(losses.total())
-                                                               : std::string("the weights hold NaN or Inf");
-      const std::string kept = last_checkpoint.empty() ? std::string("no checkpoint was written yet")
-                                                        : "the last checkpoint, " + last_checkpoint.string() + ", is kept";
+                                                              : std::string("the weights hold NaN or Inf");
+      const std::string kept = last_checkpoint.empty()
+                                   ? std::string("no checkpoint was written yet")
+                                   : "the last checkpoint, " + last_checkpoint.string() + ", is kept";
       std::fprintf(stderr, "error: %s at step %llu; stopping: %s\n", what.c_str(), static_cast<unsigned long long>(s),
                    kept.c_str());
       if (filling.valid()) filling.get();
@@ -218,15 +220,17 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     }
     smoothed = std::isnan(smoothed) ? losses.total() : 0.95 * smoothed + 0.05 * losses.total();
     LogLine line{s, losses.total(), losses.projection, losses.volume, NAN, elapsed()};
-    if (val_set && o.eval_every && s % o.eval_every == 0) line.val_iou = evaluate(ctx, model, forward, *val_set, o.eval_objects);
+    if (val_set && o.eval_every && s % o.eval_every == 0)
+      line.val_iou = evaluate(ctx, model, forward, *val_set, o.eval_objects);
     if (s % o.log_every == 0 || !std::isnan(line.val_iou) || s == o.steps) {
       log.push_back(line);
       append_log(log_path, line);
     }
     char extra[160];
-    std::snprintf(extra, sizeof extra, "loss %.4g%s%s", smoothed,
-                  std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str(),
-                  o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
+    std::snprintf(
+        extra, sizeof extra, "loss %.4g%s%s", smoothed,
+        std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str(),
+        o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
     progress.update(s - start_step, extra);
     const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
     const bool signalled = stop_requested();

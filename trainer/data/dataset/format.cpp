@@ -15,7 +15,8 @@ namespace {
 [[noreturn]] void fail(const std::string& what, const std::string& cause) { throw DataError(what + ": " + cause); }
 
 void check_side(const std::string& what, const char* field, std::uint32_t v, std::uint32_t max) {
-  if (v == 0 || v > max) fail(what, std::string(field) + " " + std::to_string(v) + " outside 1.." + std::to_string(max));
+  if (v == 0 || v > max)
+    fail(what, std::string(field) + " " + std::to_string(v) + " outside 1.." + std::to_string(max));
 }
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0; }
@@ -26,12 +27,11 @@ bool operator==(const DatasetInfo& a, const DatasetInfo& b) {
   auto same_view = [](const nn::View& x, const nn::View& y) {
     return x.azimuth == y.azimuth && x.elevation == y.elevation;
   };
-  return a.image_width == b.image_width && a.image_height == b.image_height &&
-         a.image_channels == b.image_channels && a.mask_width == b.mask_width && a.mask_height == b.mask_height &&
-         a.voxel_resolution == b.voxel_resolution &&
+  return a.image_width == b.image_width && a.image_height == b.image_height && a.image_channels == b.image_channels &&
+         a.mask_width == b.mask_width && a.mask_height == b.mask_height && a.voxel_resolution == b.voxel_resolution &&
          std::equal(a.views.begin(), a.views.end(), b.views.begin(), b.views.end(), same_view) &&
-         a.camera.focal == b.camera.focal && a.camera.distance == b.camera.distance &&
-         a.camera.near == b.camera.near && a.camera.far == b.camera.far && a.categories == b.categories;
+         a.camera.focal == b.camera.focal && a.camera.distance == b.camera.distance && a.camera.near == b.camera.near &&
+         a.camera.far == b.camera.far && a.categories == b.categories;
 }
 
 void validate_info(const DatasetInfo& info, const std::string& what) {
@@ -56,8 +56,8 @@ void validate_info(const DatasetInfo& info, const std::string& what) {
   std::set<std::string> seen;
   for (const auto& name : info.categories) {
     if (name.empty() || name.size() > kMaxCategoryBytes)
-      fail(what, "category name length " + std::to_string(name.size()) + " outside 1.." +
-                     std::to_string(kMaxCategoryBytes));
+      fail(what,
+           "category name length " + std::to_string(name.size()) + " outside 1.." + std::to_string(kMaxCategoryBytes));
     if (!seen.insert(name).second) fail(what, "category '" + name + "' listed twice");
   }
 }
@@ -146,7 +146,8 @@ DecodedHeader decode_header(std::span<const std::uint8_t> file, const std::strin
     fail(name, "corrupt header: header size " + std::to_string(d.header_bytes));
   const std::uint64_t index_offset = d.counts.index_offset;
   if (index_offset % 8 != 0 || index_offset < d.header_bytes || index_offset > size ||
-      (size - index_offset) % kIndexEntryBytes != 0 || (size - index_offset) / kIndexEntryBytes != d.counts.record_count)
+      (size - index_offset) % kIndexEntryBytes != 0 ||
+      (size - index_offset) / kIndexEntryBytes != d.counts.record_count)
     fail(name, "corrupt header: index at " + std::to_string(index_offset) + " for " +
                    std::to_string(d.counts.record_count) + " records does not end the file");
   d.checksum = le::load_u32(p + kHeaderChecksumOffset);
@@ -170,8 +171,7 @@ DecodedHeader decode_header(std::span<const std::uint8_t> file, const std::strin
 
   // Tables: bounded by the header size, which lies inside the file.
   if (view_count == 0 || view_count > kMaxViews) fail(name, "corrupt header: view count " + std::to_string(view_count));
-  if (category_count > kMaxCategories)
-    fail(name, "corrupt header: category count " + std::to_string(category_count));
+  if (category_count > kMaxCategories) fail(name, "corrupt header: category count " + std::to_string(category_count));
   std::uint64_t at = kFixedHeaderBytes;
   if (at + std::uint64_t{view_count} * kViewEntryBytes > d.header_bytes)
     fail(name, "corrupt header: view table overruns the header");
@@ -192,8 +192,9 @@ DecodedHeader decode_header(std::span<const std::uint8_t> file, const std::strin
     info.categories.emplace_back(reinterpret_cast<const char*>(p + at), len);
     at += len;
   }
-  if (pad8(at) != d.header_bytes) fail(name, "corrupt header: tables end at " + std::to_string(at) +
-                                                 ", header size " + std::to_string(d.header_bytes));
+  if (pad8(at) != d.header_bytes)
+    fail(name,
+         "corrupt header: tables end at " + std::to_string(at) + ", header size " + std::to_string(d.header_bytes));
   validate_info(info, name + ": corrupt header");
   return d;
 }

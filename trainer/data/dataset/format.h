@@ -36,11 +36,11 @@ inline constexpr std::uint32_t kMaxSourceBytes = 4096;
 // What every record of a file shares: sizes, views, camera, category table.
 struct DatasetInfo {
   std::uint32_t image_width = 64, image_height = 64, image_channels = 3;  // channels 1, 3 or 4
-  std::uint32_t mask_width = 32, mask_height = 32;  // the projector's resolution
-  std::uint32_t voxel_resolution = 32;               // N of the N^3 volume
-  std::vector<nn::View> views = nn::view_set();      // view k of every record
+  std::uint32_t mask_width = 32, mask_height = 32;                        // the projector's resolution
+  std::uint32_t voxel_resolution = 32;                                    // N of the N^3 volume
+  std::vector<nn::View> views = nn::view_set();                           // view k of every record
   nn::Camera camera = nn::camera_preset();
-  std::vector<std::string> categories;               // records refer to these by index
+  std::vector<std::string> categories;  // records refer to these by index
 
   std::uint32_t view_count() const { return static_cast<std::uint32_t>(views.size()); }
 };

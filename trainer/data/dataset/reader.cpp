@@ -178,11 +178,10 @@ void Dataset::check_compatible(const ExpectedLayout& x) const {
     for (std::size_t k = 0; k < x.views.size(); ++k)
       if (!close_enough(in.views[k].azimuth, x.views[k].azimuth, x.tolerance) ||
           !close_enough(in.views[k].elevation, x.views[k].elevation, x.tolerance))
-        mismatch("view " + std::to_string(k),
-                 "azimuth " + std::to_string(in.views[k].azimuth) + " elevation " +
-                     std::to_string(in.views[k].elevation),
-                 "azimuth " + std::to_string(x.views[k].azimuth) + " elevation " +
-                     std::to_string(x.views[k].elevation));
+        mismatch(
+            "view " + std::to_string(k),
+            "azimuth " + std::to_string(in.views[k].azimuth) + " elevation " + std::to_string(in.views[k].elevation),
+            "azimuth " + std::to_string(x.views[k].azimuth) + " elevation " + std::to_string(x.views[k].elevation));
   }
   const std::pair<const char*, std::pair<double, double>> camera[] = {
       {"camera focal", {in.camera.focal, x.camera.focal}},
@@ -219,16 +218,16 @@ void unpack_volume(const RecordView& record, std::span<float> out) { unpack_bits
 
 void unpack_mask(const RecordView& record, std::uint32_t k, std::span<float> out) {
   if (k >= record.view_count || out.size() != record.mask_bytes)
-    throw DataError("unpack_mask: view " + std::to_string(k) + " of " + std::to_string(record.view_count) +
-                    " into " + std::to_string(out.size()) + " floats, need " + std::to_string(record.mask_bytes));
+    throw DataError("unpack_mask: view " + std::to_string(k) + " of " + std::to_string(record.view_count) + " into " +
+                    std::to_string(out.size()) + " floats, need " + std::to_string(record.mask_bytes));
   const auto m = record.mask(k);
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(m[i]) / 255.0f;
 }
 
 void unpack_image(const RecordView& record, std::uint32_t k, std::span<float> out) {
   if (k >= record.view_count || out.size() != record.image_bytes)
-    throw DataError("unpack_image: view " + std::to_string(k) + " of " + std::to_string(record.view_count) +
-                    " into " + std::to_string(out.size()) + " floats, need " + std::to_string(record.image_bytes));
+    throw DataError("unpack_image: view " + std::to_string(k) + " of " + std::to_string(record.view_count) + " into " +
+                    std::to_string(out.size()) + " floats, need " + std::to_string(record.image_bytes));
   const auto im = record.image(k);
   const std::size_t c = record.image_channels;
   const std::size_t plane = std::size_t{record.image_width} * record.image_height;

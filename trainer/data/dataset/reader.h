@@ -18,7 +18,7 @@ namespace ptn::data {
 
 // One record, pointing into the mapping; valid while its Dataset lives.
 struct RecordView {
-  std::uint32_t category = 0;      // index into DatasetInfo::categories
+  std::uint32_t category = 0;  // index into DatasetInfo::categories
   std::string_view category_name;
   std::string_view model_id;
   std::string_view source;
@@ -39,12 +39,12 @@ struct RecordView {
 struct ExpectedLayout {
   std::uint32_t image_size = 64;  // square images
   std::uint32_t image_channels = 3;
-  std::uint32_t mask_size = 32;   // square masks, the projector's resolution
+  std::uint32_t mask_size = 32;  // square masks, the projector's resolution
   std::uint32_t voxel_resolution = 32;
   std::uint32_t view_count = 24;
   nn::Camera camera = nn::camera_preset();
-  std::vector<nn::View> views;   // when not empty, the view angles must match too
-  double tolerance = 1e-9;       // relative, for camera values and angles
+  std::vector<nn::View> views;  // when not empty, the view angles must match too
+  double tolerance = 1e-9;      // relative, for camera values and angles
 };
 
 class Dataset {

@@ -23,7 +23,8 @@ std::string read_text(const fs::path& path) {
   if (!fs::is_regular_file(path, ec)) throw DataError(path.string() + ": not a readable file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw DataError(path.string() + ": cannot stat: " + ec.message());
-  if (size > kMaxTextBytes) throw DataError(path.string() + ": larger than " + std::to_string(kMaxTextBytes) + " bytes");
+  if (size > kMaxTextBytes)
+    throw DataError(path.string() + ": larger than " + std::to_string(kMaxTextBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   std::string text(static_cast<std::size_t>(size), '\0');
   if (!in || !in.read(text.data(), static_cast<std::streamsize>(size)))
@@ -106,7 +107,8 @@ std::map<std::pair<std::string, std::string>, Split> read_split_file(const fs::p
     std::size_t from = 0;
     while (true) {
       const std::size_t comma = line.find(',', from);
-      fields.push_back(trim(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
+      fields.push_back(
+          trim(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
       if (comma == std::string_view::npos) break;
       from = comma + 1;
     }
@@ -195,8 +197,11 @@ const std::vector<ShapeNetCategory>& paper_categories() {
 
 const std::vector<ShapeNetCategory>& paper_unseen_categories() {
   static const std::vector<ShapeNetCategory> table = {
-      {"02818832", "bed"},         {"02871439", "bookshelf"}, {"02933112", "cabinet,dresser"},
-      {"03790512", "motorcycle,bike"}, {"04468005", "train,railroad train"},
+      {"02818832", "bed"},
+      {"02871439", "bookshelf"},
+      {"02933112", "cabinet,dresser"},
+      {"03790512", "motorcycle,bike"},
+      {"04468005", "train,railroad train"},
   };
   return table;
 }

@@ -68,7 +68,6 @@ ShapeNetScan scan_shapenet(const std::filesystem::path& root, const ShapeNetOpti
 // Model id = file stem, made unique; category = the mesh's parent folder name.
 std::vector<ModelEntry> scan_mesh_inputs(const std::filesystem::path& path, const SplitOptions& split = {});
 
-
 // The split of a model id: bucket = fnv1a64(id) % 10000; test below test_share * 10000,
 // then val below (test_share + val_share) * 10000, else train.
 Split hash_split(std::string_view model_id, double test_share, double val_share);

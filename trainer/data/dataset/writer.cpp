@@ -87,8 +87,7 @@ void DatasetWriter::add(const DatasetRecord& r) {
   }
   const std::uint64_t n = info_.voxel_resolution;
   if (r.volume.size != n || r.volume.voxels.size() != n * n * n)
-    throw DataError(what + ": volume is " + std::to_string(r.volume.size) + "^3, expected " + std::to_string(n) +
-                    "^3");
+    throw DataError(what + ": volume is " + std::to_string(r.volume.size) + "^3, expected " + std::to_string(n) + "^3");
   if (std::any_of(r.volume.voxels.begin(), r.volume.voxels.end(), [](std::uint8_t v) { return v > 1; }))
     throw DataError(what + ": volume has voxels other than 0 and 1");
 

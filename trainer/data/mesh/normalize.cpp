@@ -25,19 +25,12 @@ Eigen::Vector3f parse_axis(std::string_view spec, const char* role) {
   Eigen::Vector3f axis = Eigen::Vector3f::Zero();
   switch (letter.front()) {
     case 'x':
-    case 'X':
-      axis.x() = sign;
-      break;
+    case 'X': axis.x() = sign; break;
     case 'y':
-    case 'Y':
-      axis.y() = sign;
-      break;
+    case 'Y': axis.y() = sign; break;
     case 'z':
-    case 'Z':
-      axis.z() = sign;
-      break;
-    default:
-      throw bad();
+    case 'Z': axis.z() = sign; break;
+    default: throw bad();
   }
   return axis;
 }

@@ -38,7 +38,7 @@ namespace ptn::data {
 
 struct VoxelizeOptions {
   std::uint32_t supersample = 4;  // fine voxels per voxel and axis (1: the rule above at N)
-  float min_fraction = 0.25f;      // share of its fine voxels a voxel needs to be occupied
+  float min_fraction = 0.25f;     // share of its fine voxels a voxel needs to be occupied
 };
 
 // The voxelisation above: surface plus interior, at supersample x the resolution, then

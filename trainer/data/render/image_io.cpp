@@ -51,9 +51,8 @@ bool known_signature(std::span<const std::uint8_t> b) {
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Image& image) {
-  if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
-      image.width > kMaxSide || image.height > kMaxSide ||
-      image.pixels.size() != std::size_t{image.width} * image.height * image.channels)
+  if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 || image.width > kMaxSide ||
+      image.height > kMaxSide || image.pixels.size() != std::size_t{image.width} * image.height * image.channels)
     throw DataError(path.string() + ": cannot write PNG (invalid image " + std::to_string(image.width) + "x" +
                     std::to_string(image.height) + "x" + std::to_string(image.channels) + ")");
   errno = 0;
@@ -94,8 +93,9 @@ Image decode_image(std::span<const std::uint8_t> bytes, const std::string& name)
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) unreadable(name, "larger than 2 GiB");
   if (!known_signature(bytes)) unreadable(name, "not PNG, JPEG or BMP");
   // What stb_image would mishandle (stb_guard.h).
-  const std::string problem = bytes[0] == 0x89 ? png_chunk_problem(bytes)
-                              : bytes[0] == 0xff ? jpeg_huffman_problem(bytes) : std::string();
+  const std::string problem = bytes[0] == 0x89   ? png_chunk_problem(bytes)
+                              : bytes[0] == 0xff ? jpeg_huffman_problem(bytes)
+                                                 : std::string();
   if (!problem.empty()) unreadable(name, problem);
   std::vector<std::uint8_t> cleaned;  // without empty IDAT chunks, where it has any
   if (bytes[0] == 0x89) cleaned = png_without_empty_idat(bytes);

@@ -14,9 +14,8 @@ constexpr std::uint32_t kMaxSide = 16384;
 constexpr std::uint8_t kContent = 245;  // a channel below this is not background white
 
 void check_image(const Image& image, const char* what) {
-  if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 ||
-      image.width > kMaxSide || image.height > kMaxSide ||
-      image.pixels.size() != std::size_t{image.width} * image.height * image.channels)
+  if (image.width == 0 || image.height == 0 || image.channels < 1 || image.channels > 4 || image.width > kMaxSide ||
+      image.height > kMaxSide || image.pixels.size() != std::size_t{image.width} * image.height * image.channels)
     throw DataError(std::string(what) + ": invalid image " + std::to_string(image.width) + "x" +
                     std::to_string(image.height) + "x" + std::to_string(image.channels));
 }
@@ -109,7 +108,8 @@ Image to_rgb(const Image& image) {
 }
 
 Image fit_square(const Image& image, std::uint32_t size, double fill) {
-  if (size == 0 || size > kMaxSide) throw DataError("fit_square: size " + std::to_string(size) + " is not in 1 .. 16384");
+  if (size == 0 || size > kMaxSide)
+    throw DataError("fit_square: size " + std::to_string(size) + " is not in 1 .. 16384");
   if (!(fill > 0 && fill <= 1)) throw DataError("fit_square: fill must be in (0, 1]");
   const Image rgb = to_rgb(image);
   std::uint32_t r0 = rgb.height, r1 = 0, c0 = rgb.width, c1 = 0;  // content box, inclusive

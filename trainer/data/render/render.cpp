@@ -54,14 +54,14 @@ void check_mesh(const Mesh& mesh) {
 float clamp01(float v) { return v > 0.0f ? std::min(v, 1.0f) : 0.0f; }  // NaN -> 0
 
 // Flat, two-sided shading of every face in linear light.
-std::vector<Eigen::Vector3f> shade_faces(const Mesh& mesh, const Eigen::Matrix4d& to_camera,
-                                         const Eigen::Vector3d& eye, const RenderOptions& o) {
+std::vector<Eigen::Vector3f> shade_faces(const Mesh& mesh, const Eigen::Matrix4d& to_camera, const Eigen::Vector3d& eye,
+                                         const RenderOptions& o) {
   // Rows of the camera matrix are e, f g, f r (docs/camera.md): the camera's axes.
   const Eigen::Vector3d forward = to_camera.block<1, 3>(0, 0).transpose();
   const Eigen::Vector3d down = to_camera.block<1, 3>(1, 0).transpose().normalized();
   const Eigen::Vector3d right = to_camera.block<1, 3>(2, 0).transpose().normalized();
-  Eigen::Vector3d light = o.light_direction.x() * right + o.light_direction.y() * down +
-                          o.light_direction.z() * forward;
+  Eigen::Vector3d light =
+      o.light_direction.x() * right + o.light_direction.y() * down + o.light_direction.z() * forward;
   if (light.norm() > 0) light.normalize();
 
   std::vector<Eigen::Vector3f> shades(mesh.triangles.size());

@@ -12,9 +12,9 @@
 namespace ptn::data {
 
 struct SheetOptions {
-  std::uint32_t gap = 2;             // pixels between tiles and around the sheet
-  std::uint8_t background = 160;     // grey, so that white tile backgrounds stand out
-  std::uint32_t text_scale = 1;      // label font size: 1 is about 7 pixels per capital
+  std::uint32_t gap = 2;          // pixels between tiles and around the sheet
+  std::uint8_t background = 160;  // grey, so that white tile backgrounds stand out
+  std::uint32_t text_scale = 1;   // label font size: 1 is about 7 pixels per capital
 };
 
 // Tiles (grey or RGB, any size; an empty Image leaves its cell blank) row by row,

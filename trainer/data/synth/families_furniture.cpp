@@ -50,7 +50,7 @@ Mesh table(const Streams& s) {
     const int profile = static_cast<int>(base_rng.below(3));
     for (const float x : {-lx, lx}) {
       const Vec3 a(x, under, lz), b(x, 0, lz);
-      add_pair(m, profile == 0 ? beam(a, b, half, frame)
+      add_pair(m, profile == 0   ? beam(a, b, half, frame)
                   : profile == 1 ? cylinder(a, b, half, 12, frame)
                                  : frustum(a, b, half, 0.55f * half, 12, frame));
     }
@@ -113,8 +113,8 @@ Mesh bed(const Streams& s) {
 
   const float rail = uni(dims, 0.03f, 0.06f);
   add(m, box(Vec3(0, (leg_h + frame_top) / 2, 0), Vec3(length / 2, (frame_top - leg_h) / 2, width / 2), frame));
-  add(m, rounded_box(Vec3(0, frame_top - 0.05f + mattress / 2, 0), Vec3(length / 2 - rail, mattress / 2, width / 2 - rail),
-                     0.05f, 3, sheet));
+  add(m, rounded_box(Vec3(0, frame_top - 0.05f + mattress / 2, 0),
+                     Vec3(length / 2 - rail, mattress / 2, width / 2 - rail), 0.05f, 3, sheet));
   if (leg_h > 0) {
     for (const float x : {-length / 2 + 0.05f, length / 2 - 0.05f}) {
       add_pair(m, beam(Vec3(x, leg_h, width / 2 - 0.05f), Vec3(x, 0, width / 2 - 0.05f), 0.03f, frame));
@@ -131,8 +131,9 @@ Mesh bed(const Streams& s) {
     add(m, box(Vec3(hx, hb_top / 2, 0), Vec3(hb_t / 2, hb_top / 2, width / 2 + 0.02f), frame));
   } else if (style == 1) {
     add(m, box(Vec3(hx, (leg_h + frame_top) / 2, 0), Vec3(hb_t / 2, (frame_top - leg_h) / 2, width / 2), frame));
-    add(m, rounded_box(Vec3(hx, (frame_top + hb_top) / 2, 0), Vec3(hb_t / 2 + 0.02f, (hb_top - frame_top) / 2, width / 2 + 0.03f),
-                       0.04f, 3, head.chance(0.5) ? cover : frame));
+    add(m, rounded_box(Vec3(hx, (frame_top + hb_top) / 2, 0),
+                       Vec3(hb_t / 2 + 0.02f, (hb_top - frame_top) / 2, width / 2 + 0.03f), 0.04f, 3,
+                       head.chance(0.5) ? cover : frame));
   } else {
     add_pair(m, beam(Vec3(hx, 0, width / 2), Vec3(hx, hb_top, width / 2), 0.035f, frame));
     add(m, box(Vec3(hx, hb_top - 0.04f, 0), Vec3(0.025f, 0.04f, width / 2), frame));
@@ -325,9 +326,11 @@ Mesh bookshelf(const Streams& s) {
 
   add_pair(m, box(Vec3(0, height / 2, width / 2 - t / 2), Vec3(depth / 2, height / 2, t / 2), board));
   add(m, box(Vec3(0, height - t / 2, 0), Vec3(depth / 2, t / 2, width / 2 - t), board));
-  if (plinth > 0) add(m, box(Vec3(-depth / 2 + 0.02f + t / 2, plinth / 2, 0), Vec3(t / 2, plinth / 2, width / 2 - t), board));
+  if (plinth > 0)
+    add(m, box(Vec3(-depth / 2 + 0.02f + t / 2, plinth / 2, 0), Vec3(t / 2, plinth / 2, width / 2 - t), board));
   Rng back = s("back");
-  if (back.chance(0.8)) add(m, box(Vec3(depth / 2 - 0.005f, height / 2, 0), Vec3(0.005f, height / 2, width / 2 - t), board));
+  if (back.chance(0.8))
+    add(m, box(Vec3(depth / 2 - 0.005f, height / 2, 0), Vec3(0.005f, height / 2, width / 2 - t), board));
 
   Rng shelf = s("shelves");
   const float inside = height - plinth - t;

@@ -34,7 +34,10 @@ Mesh display(const Streams& s) {
   Rng kind_rng = s("kind");
   const int kind = static_cast<int>(weighted(kind_rng, {0.45, 0.35, 0.2}));  // monitor, television, tube monitor
   Rng dims = s("dimensions");
-  const float aspect = kind == 2 ? 4.0f / 3.0f : dims.chance(0.6) ? 16.0f / 9.0f : dims.chance(0.5) ? 1.6f : 4.0f / 3.0f;
+  const float aspect = kind == 2          ? 4.0f / 3.0f
+                       : dims.chance(0.6) ? 16.0f / 9.0f
+                       : dims.chance(0.5) ? 1.6f
+                                          : 4.0f / 3.0f;
   const float width = kind == 0 ? uni(dims, 0.45f, 0.7f) : kind == 1 ? uni(dims, 0.8f, 1.4f) : uni(dims, 0.33f, 0.45f);
   const float screen_h = width / aspect;
   const float bezel = uni(dims, 0.006f, 0.03f) * (kind == 2 ? 2.0f : 1.0f);
@@ -48,7 +51,8 @@ Mesh display(const Streams& s) {
     centre = uni(stand, 0.09f, 0.2f) + panel_h;
     const float neck_x = thick / 2 + uni(stand, 0.01f, 0.04f);
     const float tilt = uni(stand, 0.0f, 0.06f);
-    add(m, beam(Vec3(neck_x + 0.02f + tilt, 0.01f, 0), Vec3(neck_x, centre, 0), uni(stand, 0.02f, 0.05f), 0.012f, shell));
+    add(m,
+        beam(Vec3(neck_x + 0.02f + tilt, 0.01f, 0), Vec3(neck_x, centre, 0), uni(stand, 0.02f, 0.05f), 0.012f, shell));
     const auto foot = stand.chance(0.5) ? ellipse(uni(stand, 0.09f, 0.13f), uni(stand, 0.1f, 0.16f), 32)
                                         : rounded_rect(uni(stand, 0.08f, 0.12f), uni(stand, 0.1f, 0.16f), 0.02f, 3);
     std::vector<Vec2> moved;
@@ -75,12 +79,13 @@ Mesh display(const Streams& s) {
     std::vector<std::vector<Vec3>> rings;
     rings.push_back(ring_at(thick / 2, Vec2(0, centre), front_outline(0, 0, panel_w * 0.95f, panel_h * 0.95f, 0.02f)));
     rings.push_back(ring_at(deep * 0.4f, Vec2(0, centre), front_outline(0, 0, panel_w * 0.8f, panel_h * 0.8f, 0.03f)));
-    rings.push_back(ring_at(deep, Vec2(0, centre + 0.02f), front_outline(0, 0, panel_w * 0.45f, panel_h * 0.45f, 0.03f)));
+    rings.push_back(
+        ring_at(deep, Vec2(0, centre + 0.02f), front_outline(0, 0, panel_w * 0.45f, panel_h * 0.45f, 0.03f)));
     add(m, loft(rings, shell));
   }
   add(m, panel(front_outline(0, centre, panel_w, panel_h, kind == 2 ? 0.02f : 0.004f), -thick / 2, thick / 2, shell));
-  add(m, panel(front_outline(0, centre + chin / 2, width / 2, screen_h / 2, 0.0f), -thick / 2 - 0.002f, -thick / 2 + 0.001f,
-               glass_color));
+  add(m, panel(front_outline(0, centre + chin / 2, width / 2, screen_h / 2, 0.0f), -thick / 2 - 0.002f,
+               -thick / 2 + 0.001f, glass_color));
   Rng back = s("back");
   if (kind != 2 && back.chance(0.6)) {  // electronics bulge behind the panel
     const float d = uni(back, 0.01f, 0.05f);
@@ -147,8 +152,8 @@ Mesh loudspeaker(const Streams& s) {
   const float x = -depth / 2;
   Rng front = s("front");
   if (front.chance(0.25)) {  // a grille cloth hides the drivers
-    add(m, panel(front_outline(0, bottom + height / 2, width / 2 - 0.005f, height / 2 - 0.005f, 0.005f), x - 0.012f, x + 0.001f,
-                 dark_grey(front)));
+    add(m, panel(front_outline(0, bottom + height / 2, width / 2 - 0.005f, height / 2 - 0.005f, 0.005f), x - 0.012f,
+                 x + 0.001f, dark_grey(front)));
     return m;
   }
   if (kind == 2) {
@@ -211,7 +216,8 @@ Mesh telephone(const Streams& s) {
           add(m, box(Vec3(-t / 2 - 0.001f, y, z), Vec3(0.0015f, kh * 0.35f, kw * 0.38f), keys));
         }
       }
-      if (dims.chance(0.3)) add(m, cylinder(Vec3(0, h - 0.005f, w / 2 - 0.008f), Vec3(0, h + 0.03f, w / 2 - 0.008f), 0.004f, 10, body));
+      if (dims.chance(0.3))
+        add(m, cylinder(Vec3(0, h - 0.005f, w / 2 - 0.008f), Vec3(0, h + 0.03f, w / 2 - 0.008f), 0.004f, 10, body));
     }
     return m;
   }
@@ -271,7 +277,7 @@ Mesh lamp(const Streams& s) {
     return m;
   }
 
-  float top = 0;  // where the shade sits
+  float top = 0;    // where the shade sits
   if (kind == 1) {  // floor lamp
     const float br = uni(base_rng, 0.12f, 0.2f);
     const Vec2 foot[] = {{br, 0}, {br, 0.02f}, {br * 0.5f, 0.04f}, {0.02f, 0.05f}};
@@ -292,7 +298,8 @@ Mesh lamp(const Streams& s) {
     const int style = static_cast<int>(base_rng.below(3));
     const float bh = uni(base_rng, 0.12f, 0.35f), br = uni(base_rng, 0.05f, 0.1f);
     if (style == 0) {  // a vase
-      const Vec2 vase[] = {{0, 0}, {br * 0.7f, 0}, {br, bh * 0.35f}, {br * 0.85f, bh * 0.75f}, {br * 0.3f, bh}, {0, bh}};
+      const Vec2 vase[] = {{0, 0},          {br * 0.7f, 0}, {br, bh * 0.35f}, {br * 0.85f, bh * 0.75f},
+                           {br * 0.3f, bh}, {0, bh}};
       add(m, lathe(vase, Vec3::Zero(), 28, base_color));
     } else if (style == 1) {
       add(m, cylinder(Vec3(0, 0, 0), Vec3(0, bh, 0), br, 28, base_color));
@@ -311,7 +318,8 @@ Mesh lamp(const Streams& s) {
   }
   const float scale = kind == 1 ? 1.3f : 1.0f;
   // A table lamp's shade stays narrower than the lamp is tall, or it reads as a drum.
-  const float rb = std::min(uni(shade, 0.12f, 0.22f) * scale, kind == 1 ? 1.0f : 0.45f * top), rt = rb * uni(shade, 0.5f, 1.0f);
+  const float rb = std::min(uni(shade, 0.12f, 0.22f) * scale, kind == 1 ? 1.0f : 0.45f * top),
+              rt = rb * uni(shade, 0.5f, 1.0f);
   const float sh = uni(shade, 0.14f, 0.28f) * scale;
   if (kind == 1 && shade.chance(0.4)) {  // a torchiere: a bowl open upwards
     add(m, frustum(Vec3(0, top - 0.02f, 0), Vec3(0, top + sh * 0.6f, 0), rb * 0.3f, rb * 1.2f, 28, shade_color));

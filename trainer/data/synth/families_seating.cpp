@@ -93,7 +93,7 @@ Mesh chair(const Streams& s) {
     const float column_r = uni(base_rng, 0.02f, 0.035f);
     add(m, cylinder(Vec3(0, 0.06f, 0), Vec3(0, under, 0), column_r, 16, metal_color));
     add(m, cylinder(Vec3(0, under - 0.06f, 0), Vec3(0, under, 0), 0.07f, 16, metal_color));  // the mechanism
-    if (base_rng.chance(0.65)) {  // a star base on casters
+    if (base_rng.chance(0.65)) {                                                             // a star base on casters
       const int spokes = base_rng.chance(0.8) ? 5 : 4;
       const float reach = uni(base_rng, 0.24f, 0.32f);
       for (int k = 0; k < spokes; ++k) {
@@ -142,8 +142,8 @@ Mesh chair(const Streams& s) {
     const float inner = posts ? pz - post : width / 2;
     if (style == 0) {  // a solid panel in the upper part
       const float from = seat_top + (posts ? uni(back_rng, 0.05f, 0.5f) * back_h : 0.0f);
-      back.append(box(Vec3(px, (from + top) / 2, 0), Vec3(uni(back_rng, 0.008f, 0.02f), (top - from) / 2, inner),
-                      seat_color));
+      back.append(
+          box(Vec3(px, (from + top) / 2, 0), Vec3(uni(back_rng, 0.008f, 0.02f), (top - from) / 2, inner), seat_color));
     } else if (style == 1) {  // horizontal slats
       const int slats = 2 + static_cast<int>(back_rng.below(4));
       const float sh = uni(back_rng, 0.025f, 0.06f);
@@ -174,7 +174,8 @@ Mesh chair(const Streams& s) {
     const Color arm_color = arm_rng.chance(0.5) ? frame : seat_color;
     if (base == 1) {
       add_pair(m, beam(Vec3(0.02f, under, az), Vec3(0.02f, ay, az), 0.012f, 0.025f, metal(arm_rng)));
-      add_pair(m, rounded_box(Vec3(0.0f, ay + 0.012f, az), Vec3(0.13f, 0.012f, ahalf + 0.01f), 0.02f, 3, dark_grey(arm_rng)));
+      add_pair(m, rounded_box(Vec3(0.0f, ay + 0.012f, az), Vec3(0.13f, 0.012f, ahalf + 0.01f), 0.02f, 3,
+                              dark_grey(arm_rng)));
     } else {
       const float front = xf + 0.03f;
       add_pair(m, beam(Vec3(front - 0.02f, ay, az), Vec3(px, ay, az), ahalf, 0.012f, arm_color));
@@ -233,9 +234,8 @@ Mesh bench(const Streams& s) {
     add_pair(m, tube(fillet(path, 0.05f, 4), r, 10, frame));
   } else {  // cast ends: an A-frame outline, extruded thin
     const float t = uni(legs, 0.02f, 0.04f), w = depth / 2;
-    const std::vector<Vec2> outline = {{-w - 0.03f, 0.0f}, {-w + 0.04f, 0.0f}, {0.0f, under * 0.55f},
-                                       {w - 0.04f, 0.0f},  {w + 0.03f, 0.0f},  {w * 0.8f, under},
-                                       {-w * 0.8f, under}};
+    const std::vector<Vec2> outline = {{-w - 0.03f, 0.0f}, {-w + 0.04f, 0.0f}, {0.0f, under * 0.55f}, {w - 0.04f, 0.0f},
+                                       {w + 0.03f, 0.0f},  {w * 0.8f, under},  {-w * 0.8f, under}};
     const Mesh e = extrusion(outline, end - t / 2, end + t / 2, frame);
     add(m, e);
     add(m, mirrored_p2(e));
@@ -289,7 +289,8 @@ Mesh sofa(const Streams& s) {
 
   // The base and the back frame.
   add(m, box(Vec3(0, (leg_h + base_top) / 2, 0), Vec3(depth / 2, (base_top - leg_h) / 2, inner), cover));
-  add(m, box(Vec3(depth / 2 - back_t / 2, (leg_h + height) / 2, 0), Vec3(back_t / 2, (height - leg_h) / 2, inner), cover));
+  add(m,
+      box(Vec3(depth / 2 - back_t / 2, (leg_h + height) / 2, 0), Vec3(back_t / 2, (height - leg_h) / 2, inner), cover));
   if (arms != 3) {
     const float z = inner + arm_w / 2;
     if (arms == 1) {  // rolled arms: a profile rounded on top, extruded across the arm's width
@@ -320,16 +321,16 @@ Mesh sofa(const Streams& s) {
     const float x = depth / 2 - back_t - bt / 2;
     for (int k = 0; k < seats; ++k) {
       const float z = -inner + cw * (static_cast<float>(k) + 0.5f);
-      Mesh c = rounded_box(Vec3(x, (seat_top + top) / 2, z), Vec3(bt / 2, (top - seat_top) / 2, cw / 2 - 0.01f), 0.04f, 3,
-                           cushion_color);
+      Mesh c = rounded_box(Vec3(x, (seat_top + top) / 2, z), Vec3(bt / 2, (top - seat_top) / 2, cw / 2 - 0.01f), 0.04f,
+                           3, cushion_color);
       add(m, tilted(c, Vec3(x + bt / 2, seat_top, 0), 8.0f));
     }
   }
   Rng chaise = s("chaise");
   if (chaise.chance(0.2)) {  // a chaise longue on the right-hand end (+p2)
     const float extra = uni(chaise, 0.5f, 0.8f), cz = inner - cw / 2;
-    add(m, box(Vec3(-depth / 2 - extra / 2, (leg_h + base_top) / 2, cz), Vec3(extra / 2, (base_top - leg_h) / 2, cw / 2),
-               cover));
+    add(m, box(Vec3(-depth / 2 - extra / 2, (leg_h + base_top) / 2, cz),
+               Vec3(extra / 2, (base_top - leg_h) / 2, cw / 2), cover));
     add(m, rounded_box(Vec3(-depth / 2 - extra / 2 + 0.01f, seat_top - seat_t / 2, cz),
                        Vec3(extra / 2, seat_t / 2, cw / 2 - 0.005f), round, 3, cushion_color));
   }

@@ -37,7 +37,8 @@ void bike_wheel(Mesh& m, const Vec3& c, float r, float tyre_r, const Color& tyre
 Mesh car(const Streams& s) {
   Mesh m;
   Rng kind_rng = s("kind");
-  const int kind = static_cast<int>(weighted(kind_rng, {0.3, 0.2, 0.2, 0.12, 0.1, 0.08}));  // sedan hatch suv sports pickup van
+  const int kind =
+      static_cast<int>(weighted(kind_rng, {0.3, 0.2, 0.2, 0.12, 0.1, 0.08}));  // sedan hatch suv sports pickup van
   Rng mat = s("material");
   const Color body = paint(mat), tyre = dark_grey(mat), hub = metal(mat);
 
@@ -48,18 +49,20 @@ Mesh car(const Streams& s) {
   const bool tall = kind == 2 || kind == 4 || kind == 5;
   const float clear = tall ? uni(dims, 0.22f, 0.32f) : uni(dims, 0.13f, 0.2f);
   const float belt = kind == 3 ? uni(dims, 0.68f, 0.78f) : tall ? uni(dims, 1.0f, 1.12f) : uni(dims, 0.8f, 0.92f);
-  const float roof = kind == 3 ? uni(dims, 1.12f, 1.28f) : kind == 5 ? uni(dims, 1.8f, 2.0f)
-                     : tall    ? uni(dims, 1.65f, 1.85f)
-                               : uni(dims, 1.38f, 1.5f);
+  const float roof = kind == 3   ? uni(dims, 1.12f, 1.28f)
+                     : kind == 5 ? uni(dims, 1.8f, 2.0f)
+                     : tall      ? uni(dims, 1.65f, 1.85f)
+                                 : uni(dims, 1.38f, 1.5f);
   // Where the glass house starts and ends along the car (0 = nose, 1 = tail).
-  const float cabins[6][4] = {{0.33f, 0.46f, 0.7f, 0.83f}, {0.3f, 0.43f, 0.84f, 0.96f}, {0.27f, 0.38f, 0.93f, 0.98f},
+  const float cabins[6][4] = {{0.33f, 0.46f, 0.7f, 0.83f}, {0.3f, 0.43f, 0.84f, 0.96f},  {0.27f, 0.38f, 0.93f, 0.98f},
                               {0.4f, 0.55f, 0.66f, 0.88f}, {0.26f, 0.34f, 0.53f, 0.56f}, {0.1f, 0.22f, 0.97f, 0.99f}};
   float c[4];
   for (int k = 0; k < 4; ++k) c[k] = cabins[kind][k] + uni(dims, -0.02f, 0.02f);
   c[3] = std::min(c[3], 0.99f);
 
   // The lower body: a loft of rounded sections whose top follows the bonnet and boot.
-  const Vec2 top_keys[] = {{0.0f, 0.5f}, {0.03f, 0.74f}, {c[0] * 0.5f, 0.9f}, {c[0], 1.0f}, {0.96f, 1.0f}, {1.0f, 0.8f}};
+  const Vec2 top_keys[] = {{0.0f, 0.5f}, {0.03f, 0.74f}, {c[0] * 0.5f, 0.9f},
+                           {c[0], 1.0f}, {0.96f, 1.0f},  {1.0f, 0.8f}};
   const Vec2 width_keys[] = {{0.0f, 0.86f}, {0.06f, 0.97f}, {0.2f, 1.0f}, {0.9f, 1.0f}, {1.0f, 0.94f}};
   const float corner = uni(dims, 0.06f, 0.14f);
   std::vector<std::vector<Vec3>> rings;
@@ -84,7 +87,8 @@ Mesh car(const Streams& s) {
   add(m, loft(glass_rings, glass()));
   // The roof in body colour, and pillars between the windows.
   const float xr0 = -length / 2 + length * c[1], xr1 = -length / 2 + length * c[2];
-  add(m, box(Vec3((xr0 + xr1) / 2, roof + 0.01f, 0), Vec3((xr1 - xr0) / 2 + 0.02f, 0.025f, width / 2 * 0.72f + 0.01f), body));
+  add(m, box(Vec3((xr0 + xr1) / 2, roof + 0.01f, 0), Vec3((xr1 - xr0) / 2 + 0.02f, 0.025f, width / 2 * 0.72f + 0.01f),
+             body));
   if (kind != 4 && xr1 - xr0 > 1.0f) {
     const float xp = (xr0 + xr1) / 2 - 0.1f;
     add_pair(m, box(Vec3(xp, (belt + roof) / 2, width / 2 * 0.81f), Vec3(0.05f, (roof - belt) / 2, 0.02f), body));
@@ -99,8 +103,8 @@ Mesh car(const Streams& s) {
   const float nose_top = clear + (belt - clear) * 0.5f;
   add_pair(m, box(Vec3(-length / 2 + 0.02f, nose_top - 0.08f, width * 0.32f), Vec3(0.03f, 0.05f, 0.13f),
                   srgb(0.95f, 0.93f, 0.8f)));
-  add_pair(m, box(Vec3(length / 2 - 0.02f, clear + (belt - clear) * 0.8f - 0.1f, width * 0.36f), Vec3(0.03f, 0.05f, 0.12f),
-                  srgb(0.7f, 0.05f, 0.05f)));
+  add_pair(m, box(Vec3(length / 2 - 0.02f, clear + (belt - clear) * 0.8f - 0.1f, width * 0.36f),
+                  Vec3(0.03f, 0.05f, 0.12f), srgb(0.7f, 0.05f, 0.05f)));
 
   // Extras: bumpers, a boot spoiler, roof bars.
   Rng extras = s("extras");
@@ -116,7 +120,8 @@ Mesh car(const Streams& s) {
     add(m, box(Vec3(x, y + 0.14f, 0), Vec3(0.12f, 0.015f, width * 0.38f), body));
   }
   if ((kind == 1 || kind == 2 || kind == 5) && extras.chance(0.4)) {
-    add_pair(m, box(Vec3((xr0 + xr1) / 2, roof + 0.06f, width * 0.3f), Vec3((xr1 - xr0) / 2 * 0.8f, 0.025f, 0.025f), metal(extras)));
+    add_pair(m, box(Vec3((xr0 + xr1) / 2, roof + 0.06f, width * 0.3f), Vec3((xr1 - xr0) / 2 * 0.8f, 0.025f, 0.025f),
+                    metal(extras)));
   }
 
   // Wheels.
@@ -160,11 +165,12 @@ Mesh motorbike(const Streams& s) {
                                  Vec3(bar_x + 0.05f, bar_y, bar_w)};
   add(m, tube(fillet(bar, 0.05f, 3), 0.012f, 8, chrome));
   for (const float side : {-1.0f, 1.0f}) {
-    add(m, cylinder(Vec3(bar_x + 0.05f, bar_y, side * (bar_w - 0.1f)), Vec3(bar_x + 0.05f, bar_y, side * (bar_w + 0.01f)), 0.018f,
-                    10, tyre));
+    add(m, cylinder(Vec3(bar_x + 0.05f, bar_y, side * (bar_w - 0.1f)),
+                    Vec3(bar_x + 0.05f, bar_y, side * (bar_w + 0.01f)), 0.018f, 10, tyre));
   }
   add(m, cylinder(head + Vec3(-0.04f, -0.03f, 0), head + Vec3(-0.12f, -0.03f, 0), 0.08f, 16, chrome));
-  add(m, cylinder(head + Vec3(-0.12f, -0.03f, 0), head + Vec3(-0.125f, -0.03f, 0), 0.065f, 16, srgb(0.95f, 0.93f, 0.8f)));
+  add(m,
+      cylinder(head + Vec3(-0.12f, -0.03f, 0), head + Vec3(-0.125f, -0.03f, 0), 0.065f, 16, srgb(0.95f, 0.93f, 0.8f)));
 
   // Frame, engine, tank, seat, exhaust, mudguards.
   const float pivot_x = xr - uni(dims, 0.5f, 0.6f);
@@ -177,14 +183,15 @@ Mesh motorbike(const Streams& s) {
   for (int k = 0; k < 2; ++k) {  // cylinders
     const float a = (kind == 2 ? 30.0f : 15.0f) * (k == 0 ? -1.0f : 1.0f) * 3.14159265f / 180;
     add(m, cylinder(Vec3(ex + 0.08f * (k == 0 ? -1.0f : 1.0f), 0.5f, 0),
-                    Vec3(ex + 0.08f * (k == 0 ? -1.0f : 1.0f) + 0.25f * std::sin(a), 0.5f + 0.25f * std::cos(a), 0), 0.07f, 12,
-                    engine));
+                    Vec3(ex + 0.08f * (k == 0 ? -1.0f : 1.0f) + 0.25f * std::sin(a), 0.5f + 0.25f * std::cos(a), 0),
+                    0.07f, 12, engine));
   }
   const float tank_y = head_y - (kind == 2 ? 0.06f : 0.02f);
   add(m, ellipsoid(Vec3(head.x() + 0.28f, tank_y, 0), Vec3(0.24f, 0.11f, 0.15f), paint_color, 20, 10));
   const float seat_y = kind == 2 ? uni(dims, 0.66f, 0.72f) : uni(dims, 0.8f, 0.88f);
   const float seat_x0 = head.x() + 0.48f, seat_x1 = xr - (kind == 2 ? 0.15f : 0.05f);
-  add(m, rounded_box(Vec3((seat_x0 + seat_x1) / 2, seat_y, 0), Vec3((seat_x1 - seat_x0) / 2, 0.045f, 0.13f), 0.04f, 3, seat));
+  add(m, rounded_box(Vec3((seat_x0 + seat_x1) / 2, seat_y, 0), Vec3((seat_x1 - seat_x0) / 2, 0.045f, 0.13f), 0.04f, 3,
+                     seat));
   add(m, box(Vec3((seat_x0 + xr) / 2 + 0.05f, seat_y - 0.08f, 0), Vec3((xr - seat_x0) / 2, 0.04f, 0.1f), paint_color));
   add(m, tube(fillet(std::vector<Vec3>{Vec3(ex - 0.1f, 0.35f, 0.12f), Vec3(ex + 0.1f, 0.2f, 0.16f),
                                        Vec3(xr - 0.05f, 0.3f, 0.17f), Vec3(xr + 0.2f, 0.38f, 0.17f)},
@@ -244,7 +251,8 @@ Mesh train(const Streams& s) {
     add(m, box(Vec3(0, 1.25f, 0), Vec3(length / 2, 0.25f, width / 2 - 0.2f), under));
     add(m, cylinder(Vec3(-length / 2 + 0.5f, 1.5f + r, 0), Vec3(cab_x, 1.5f + r, 0), r, 24, body));
     add(m, cylinder(Vec3(-length / 2 + 0.3f, 1.5f + r, 0), Vec3(-length / 2 + 0.5f, 1.5f + r, 0), r * 0.9f, 24, under));
-    add(m, frustum(Vec3(-length / 2 + 1.3f, 1.5f + 1.8f * r, 0), Vec3(-length / 2 + 1.3f, 2.1f + 2 * r, 0), 0.3f, 0.4f, 16, under));
+    add(m, frustum(Vec3(-length / 2 + 1.3f, 1.5f + 1.8f * r, 0), Vec3(-length / 2 + 1.3f, 2.1f + 2 * r, 0), 0.3f, 0.4f,
+                   16, under));
     add(m, sphere(Vec3(-length / 2 + length * 0.45f, 1.5f + 2 * r, 0), 0.4f, body, 14, 8));
     add(m, box(Vec3(cab_x + 1.4f, 2.5f, 0), Vec3(1.4f, 1.1f, width / 2 - 0.1f), body));
     add(m, box(Vec3(cab_x + 1.4f, 3.65f, 0), Vec3(1.6f, 0.08f, width / 2), under));
@@ -259,8 +267,8 @@ Mesh train(const Streams& s) {
     for (const float x : {-length / 2 + 1.2f, -length / 2 + 2.4f}) {
       add_pair(m, cylinder(Vec3(x, 0.45f, width / 2 - 0.45f), Vec3(x, 0.45f, width / 2 - 0.3f), 0.45f, 16, under));
     }
-    const std::vector<Vec2> plough = {{-length / 2 - 0.9f, 0.15f}, {-length / 2, 0.15f}, {-length / 2, 1.25f},
-                                      {-length / 2 - 0.2f, 1.25f}};
+    const std::vector<Vec2> plough = {
+        {-length / 2 - 0.9f, 0.15f}, {-length / 2, 0.15f}, {-length / 2, 1.25f}, {-length / 2 - 0.2f, 1.25f}};
     add(m, extrusion(plough, -width / 2 + 0.3f, width / 2 - 0.3f, under));
     Rng tender = s("tender");
     if (tender.chance(0.6)) {
@@ -289,7 +297,8 @@ Mesh train(const Streams& s) {
       for (int k = 0; k <= 8; ++k) {
         const float f = static_cast<float>(k) / 8.0f;  // 0 at the tip
         const float g = std::sqrt(f);
-        auto shrunk = rounded_rect(width / 2 * (0.35f + 0.65f * g), (height - floor) / 2 * (0.3f + 0.7f * f), corner, 4);
+        auto shrunk =
+            rounded_rect(width / 2 * (0.35f + 0.65f * g), (height - floor) / 2 * (0.3f + 0.7f * f), corner, 4);
         const float y = floor + (height - floor) / 2 * (0.3f + 0.7f * f);
         rings.push_back(ring_at(x0 + nose * f, Vec2(0, y), shrunk));
       }
@@ -312,11 +321,12 @@ Mesh train(const Streams& s) {
     if (lead) {
       if (kind == 0) {  // a flat cab front: windscreen, lights
         add(m, box(Vec3(x0 - 0.01f, band_y + 0.4f, 0), Vec3(0.03f, 0.45f, width / 2 - 0.3f), window));
-        add_pair(m, box(Vec3(x0 - 0.01f, floor + 0.5f, width / 2 - 0.45f), Vec3(0.03f, 0.15f, 0.2f), srgb(0.95f, 0.93f, 0.8f)));
+        add_pair(m, box(Vec3(x0 - 0.01f, floor + 0.5f, width / 2 - 0.45f), Vec3(0.03f, 0.15f, 0.2f),
+                        srgb(0.95f, 0.93f, 0.8f)));
         add(m, box(Vec3(x0 - 0.15f, floor - 0.1f, 0), Vec3(0.15f, 0.3f, width / 2 - 0.2f), under));
       } else {  // a windscreen on the upper nose
-        add(m, ellipsoid(Vec3(x0 + nose * 0.62f, floor + (height - floor) * 0.78f, 0), Vec3(nose * 0.22f, 0.45f, width * 0.33f),
-                         window, 16, 8));
+        add(m, ellipsoid(Vec3(x0 + nose * 0.62f, floor + (height - floor) * 0.78f, 0),
+                         Vec3(nose * 0.22f, 0.45f, width * 0.33f), window, 16, 8));
       }
     }
   }

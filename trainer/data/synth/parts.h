@@ -34,8 +34,8 @@ Mesh ellipsoid(const Vec3& centre, const Vec3& radii, const Color& color, int sl
 // A sphere of radius r.
 Mesh sphere(const Vec3& centre, float r, const Color& color, int slices = 16, int stacks = 10);
 // A torus around `axis` through `centre`: tube radius `minor` at distance `major`.
-Mesh torus(const Vec3& centre, const Vec3& axis, float major, float minor, const Color& color,
-           int major_segments = 24, int minor_segments = 10);
+Mesh torus(const Vec3& centre, const Vec3& axis, float major, float minor, const Color& color, int major_segments = 24,
+           int minor_segments = 10);
 
 // A simple 2D polygon (either orientation, not self-intersecting) in the (p0, p1)
 // plane, extruded along p2 from z0 to z1. Turn it with transformed() for other planes.

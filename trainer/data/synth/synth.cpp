@@ -16,12 +16,24 @@ struct Family {
 };
 
 constexpr std::array<Family, 18> kFamilies = {{
-    {"airplane", synth::airplane},   {"bench", synth::bench},       {"cabinet", synth::cabinet},
-    {"car", synth::car},             {"chair", synth::chair},       {"display", synth::display},
-    {"lamp", synth::lamp},           {"loudspeaker", synth::loudspeaker}, {"rifle", synth::rifle},
-    {"sofa", synth::sofa},           {"table", synth::table},       {"telephone", synth::telephone},
-    {"vessel", synth::vessel},       {"bed", synth::bed},           {"bookshelf", synth::bookshelf},
-    {"wardrobe", synth::wardrobe},   {"motorbike", synth::motorbike}, {"train", synth::train},
+    {"airplane", synth::airplane},
+    {"bench", synth::bench},
+    {"cabinet", synth::cabinet},
+    {"car", synth::car},
+    {"chair", synth::chair},
+    {"display", synth::display},
+    {"lamp", synth::lamp},
+    {"loudspeaker", synth::loudspeaker},
+    {"rifle", synth::rifle},
+    {"sofa", synth::sofa},
+    {"table", synth::table},
+    {"telephone", synth::telephone},
+    {"vessel", synth::vessel},
+    {"bed", synth::bed},
+    {"bookshelf", synth::bookshelf},
+    {"wardrobe", synth::wardrobe},
+    {"motorbike", synth::motorbike},
+    {"train", synth::train},
 }};
 
 constexpr std::size_t kPaperCount = 13;
