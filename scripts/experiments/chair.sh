@@ -10,9 +10,9 @@
 #   45 degrees apart): they restrict training's input and supervising views, while
 #   evaluation still takes all 24 views as inputs.
 #   small: 400 procedural chairs, 2000 steps a model at f_dim 16, the encoder trained with
-#   the decoder; 28 minutes on two cores of cpu family 26 while builds shared them
-#   (docs/results.md). paper: 2000 chairs (or ShapeNet's with PTN_SHAPENET=ROOT), f_dim 64,
-#   80000 steps after pre-training the encoder: for a GPU.
+#   the decoder; 28 to 38 minutes (all, narrow, sparse) on two cores of cpu family 26 while
+#   builds shared them (docs/results.md). paper: 2000 chairs (or ShapeNet's with PTN_SHAPENET=ROOT),
+#   f_dim 64, 80000 steps after pre-training the encoder: for a GPU.
 # Re-running it continues an interrupted run; delete a directory to redo that part.
 source "$(dirname "$0")/lib.sh"
 views=${2:-all}
@@ -23,12 +23,6 @@ data=$root/data/chair
 exp_data "$data" chair chair "$objects" --val-share 0.1
 exp_encoder "$root/pretrain/chair-$views" "$views" "$data"
 
-checkpoints=()
-for loss in proj comb vol; do
-  exp_train "$dir/$loss" "$steps" --data "$data" --loss "$loss" --views "$views" "${encoder[@]}"
-  checkpoints+=(--checkpoint "$(exp_checkpoint "$dir/$loss" "$steps")" --name "$loss")
-done
-exp_eval "$dir/test" "${checkpoints[@]}" --data "$data" --split test --figure "$figure"
-exp_eval "$dir/train" "${checkpoints[@]}" --data "$data" --split train --limit "$train_eval"
+exp_losses "$dir" "$data" --views "$views" "${encoder[@]}"
 cat "$dir/test/eval.md"
 echo "chair-$views ($size) in $(exp_elapsed "$start"): $dir/test/eval.md, $dir/train/eval.md, $dir/test/qualitative.png"

@@ -90,6 +90,21 @@ exp_encoder() {
   encoder=(--encoder "$(ls "$run"/step-*.safetensors | sort | tail -n 1)" --freeze-encoder)
 }
 
+# exp_losses DIR DATA [ptn-train options]: PTN-Proj, PTN-Comb and CNN-Vol trained on DATA
+# into DIR/proj, DIR/comb and DIR/vol, then evaluated side by side on DATA's test split
+# (with the figure) into DIR/test and on $train_eval training objects into DIR/train.
+exp_losses() {
+  local dir=$1 data=$2 loss
+  shift 2
+  local checkpoints=()
+  for loss in proj comb vol; do
+    exp_train "$dir/$loss" "$steps" --data "$data" --loss "$loss" "$@"
+    checkpoints+=(--checkpoint "$(exp_checkpoint "$dir/$loss" "$steps")" --name "$loss")
+  done
+  exp_eval "$dir/test" "${checkpoints[@]}" --data "$data" --split test --figure "$figure"
+  exp_eval "$dir/train" "${checkpoints[@]}" --data "$data" --split train --limit "$train_eval"
+}
+
 # exp_eval OUT [ptn-eval options]: one ptn-eval run, skipped when OUT holds its eval.json.
 exp_eval() {
   local out=$1

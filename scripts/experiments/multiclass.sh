@@ -24,12 +24,6 @@ data=$root/data/paper13
 exp_data "$data" paper13 paper13 "$per_category" --val-share 0.1
 exp_encoder "$root/pretrain/paper13" all "$data"
 
-checkpoints=()
-for loss in proj comb vol; do
-  exp_train "$dir/$loss" "$steps" --data "$data" --loss "$loss" "${encoder[@]}"
-  checkpoints+=(--checkpoint "$(exp_checkpoint "$dir/$loss" "$steps")" --name "$loss")
-done
-exp_eval "$dir/test" "${checkpoints[@]}" --data "$data" --split test --figure "$figure"
-exp_eval "$dir/train" "${checkpoints[@]}" --data "$data" --split train --limit "$train_eval"
+exp_losses "$dir" "$data" "${encoder[@]}"
 cat "$dir/test/eval.md"
 echo "multiclass ($size) in $(exp_elapsed "$start"): $dir/test/eval.md, $dir/train/eval.md"

@@ -6,7 +6,8 @@
 #
 # Usage: scripts/experiments/unseen.sh [tiny|small|paper]
 #   small: 50 procedural objects of each unseen category (wardrobe stands in for cabinet,
-#   docs/data.md); 5 minutes on two cores once the models exist.
+#   docs/data.md); 19 minutes on two cores of cpu family 26 once the models existed, while
+#   builds shared them (docs/results.md).
 source "$(dirname "$0")/lib.sh"
 exp_init unseen "${1:-small}"
 case $size in
