@@ -17,8 +17,11 @@ from ptn_torch.dataset import read_ptnd  # noqa: E402
 def main():
     if len(sys.argv) != 3:
         sys.exit("usage: retrieval.py TRAIN_DIR TEST_DIR (dataset directories of ptn-data)")
-    train = read_ptnd(os.path.join(sys.argv[1], "train.ptnd"))
-    test = read_ptnd(os.path.join(sys.argv[2], "test.ptnd"))
+    paths = [os.path.join(sys.argv[1], "train.ptnd"), os.path.join(sys.argv[2], "test.ptnd")]
+    for p in paths:
+        if not os.path.isfile(p):
+            sys.exit(f"error: {p}: no such split")
+    train, test = (read_ptnd(p) for p in paths)
     a = train["volumes"].reshape(len(train["volumes"]), -1).astype(np.float32)  # [n_train, N^3]
     b = test["volumes"].reshape(len(test["volumes"]), -1).astype(np.float32)
     inter = b @ a.T                                                            # [n_test, n_train]
