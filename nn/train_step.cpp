@@ -74,16 +74,41 @@ TrainStep::TrainStep(rt::Context& context, PtnModel& model, const TrainConfig& c
                 {config.lambda_vol, have_grad});
   // backward, update
   model.record_backward(graph_, config.train_encoder);
-  if (config.update) {
-    const Parameters& p = model.parameters();
-    // Only what is trained: a frozen encoder must not even decay.
-    const std::uint64_t first = config.train_encoder ? 0 : model.decoder_offset();
-    const std::uint64_t bytes = (p.size() - first) * sizeof(float), at = first * sizeof(float);
-    const Shape shape{static_cast<std::uint32_t>(p.size() - first)};
-    auto part = [&](const TensorView& t) { return TensorView{t.view.buffer->view(t.view.offset + at, bytes), shape}; };
-    adam(graph_, part(p.all_values()), part(p.all_grads()), part(p.all_m()), part(p.all_v()), hyper_, nonfinite,
-         config.decay);
+  if (!config.update) return;
+  const Parameters& p = model.parameters();
+  const TensorView grads = trained(p.all_grads());
+  rt::Graph* update = &graph_;
+  if (config.exchange) {
+    const VkDeviceSize bytes = grads.view.size;
+    exchange_out_ = context.buffer(bytes + 2 * sizeof(float), rt::MemoryKind::Readback, "gradient out");
+    exchange_in_ = context.buffer(bytes + 2 * sizeof(float), rt::MemoryKind::Upload, "gradient in");
+    exchanged_.resize(exchange_out_.size() / sizeof(float));
+    graph_.copy(grads.view, exchange_out_.view(0, bytes), "gradient out");
+    graph_.copy(losses_.view(0, sizeof(float)), exchange_out_.view(bytes, sizeof(float)), "projection loss out");
+    graph_.copy(losses_.view(kLossStride, sizeof(float)), exchange_out_.view(bytes + sizeof(float), sizeof(float)),
+                "volume loss out");
+    update_ = std::make_unique<rt::Graph>(context);
+    update_->copy(exchange_in_.view(0, bytes), grads.view, "gradient in");
+    update = update_.get();
   }
+  adam(*update, trained(p.all_values()), grads, trained(p.all_m()), trained(p.all_v()), hyper_, nonfinite,
+       config.decay);
+}
+
+TensorView TrainStep::trained(const TensorView& flat) const {
+  // Only what is trained: a frozen encoder must not even decay.
+  const std::uint64_t first = config_.train_encoder ? 0 : model_.decoder_offset();
+  const std::uint64_t n = model_.parameters().size() - first;
+  return TensorView{flat.view.buffer->view(flat.view.offset + first * sizeof(float), n * sizeof(float)),
+                    Shape{static_cast<std::uint32_t>(n)}};
+}
+
+void TrainStep::exchange() {
+  graph_.wait();
+  context_.download(exchange_out_.view(), exchanged_.data());
+  config_.exchange(exchanged_);
+  context_.upload(exchange_in_.view(), exchanged_.data());
+  update_->submit();
 }
 
 TrainStep::Feed& TrainStep::feed(int i) {
@@ -124,7 +149,9 @@ void TrainStep::submit(std::uint32_t step, const StepBatch& batch) {
   check("images", batch.images, images());
   check("masks", batch.masks, masks_);
   check("volumes", batch.volumes, volumes_);
-  if (pending_.size() >= 2) throw rt::Error("TrainStep::submit: two steps are in flight; collect() one first");
+  if (pending_.size() >= (pipelined() ? 2u : 1u))
+    throw rt::Error(std::string("TrainStep::submit: ") + (pipelined() ? "two steps are" : "a step is") +
+                    " in flight; collect() one first");
   const int i = pending_.empty() ? 0 : 1 - pending_.back().feed;
   Feed& f = feed(i);
   f.graph->wait();  // its last replay fed a step collected since: the staging is free
@@ -136,6 +163,7 @@ void TrainStep::submit(std::uint32_t step, const StepBatch& batch) {
   if (!pending_.empty()) pending_.back().losses_in = i;
   graph_.submit();  // waits for the step in flight, if any
   pending_.push_back({i, -1});
+  if (update_) exchange();
 }
 
 StepLosses TrainStep::read_losses(const std::vector<float>& l) {
@@ -149,6 +177,14 @@ StepLosses TrainStep::collect() {
   if (pending_.empty()) throw rt::Error("TrainStep::collect: no step in flight");
   const Pending p = pending_.front();
   pending_.pop_front();
+  if (update_) {  // the losses as exchanged, the flag as Adam left it
+    update_->wait();
+    std::vector<float> words = context_.download<float>(losses_);
+    constexpr std::size_t stride = kLossStride / sizeof(float);
+    words[0] = exchanged_[exchanged_.size() - 2];
+    words[stride] = exchanged_.back();
+    return read_losses(words);
+  }
   if (p.losses_in < 0) {
     graph_.wait();
     return read_losses(context_.download<float>(losses_));

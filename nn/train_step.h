@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -33,6 +34,11 @@ struct TrainConfig {
   // The masks are made on the device, at the step's start, by projecting the target
   // volumes with the same projector (the original code's targets); the batch's masks are unused.
   bool project_masks = false;
+  // Data parallelism (trainer/dist): when set, a step stops after the backward pass and hands
+  // `exchange` the trained parameters' gradient followed by the projection and volume loss, all
+  // as floats; it replaces each by its mean over the replicas, and Adam applies what it returns.
+  // Steps are then not pipelined: submit() returns after the exchange.
+  std::function<void(std::span<float>)> exchange;
 };
 
 // A batch in the layouts of TrainStep's images(), masks() and volumes().
@@ -66,6 +72,8 @@ class TrainStep {
   // Waits for the oldest step submitted and not yet collected, and returns its losses.
   StepLosses collect();
   std::size_t in_flight() const { return pending_.size(); }
+  // At most two steps in flight (false with an exchange: one).
+  bool pipelined() const { return !config_.exchange; }
   // submit() and collect() of one step, with nothing else in flight.
   StepLosses run(std::uint32_t step, const StepBatch& batch);
 
@@ -87,6 +95,10 @@ class TrainStep {
   };
   Feed& feed(int i);
   static StepLosses read_losses(const std::vector<float>& words);
+  // The trained part of a flat parameter tensor (all of it, or the decoder's with a frozen encoder).
+  TensorView trained(const TensorView& flat) const;
+  // After the step's backward pass: the gradient and losses out, exchanged, and back in.
+  void exchange();
 
   rt::Context& context_;
   PtnModel& model_;
@@ -95,6 +107,11 @@ class TrainStep {
   Tensor masks_, volumes_, cameras_, silhouettes_, silhouette_grad_, all_cameras_;
   rt::Buffer views_buffer_, argmax_, truth_argmax_, scratch_, losses_, hyper_;
   rt::Graph graph_;
+  // With an exchange: graph_ ends by copying gradient and losses to exchange_out_; update_
+  // takes them from exchange_in_ and runs Adam.
+  rt::Buffer exchange_out_, exchange_in_;
+  std::vector<float> exchanged_;
+  std::unique_ptr<rt::Graph> update_;
   std::unique_ptr<Feed> feeds_[2];
   std::deque<Pending> pending_;
 };

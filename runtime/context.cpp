@@ -1,5 +1,7 @@
 #include "runtime/context.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,7 +25,7 @@ Context::Context(ContextOptions options) {
   InstanceOptions instance_options;
   instance_options.validation = options.validation;
   instance_ = std::make_unique<Instance>(instance_options);
-  info_ = instance_->select(options.device);
+  info_ = instance_->select(options.device, options.spread);
   if (info_.compute_queue_family == UINT32_MAX) throw Error("device '" + info_.name + "' has no compute queue");
   if (VK_API_VERSION_MINOR(info_.api_version) < 1 && VK_API_VERSION_MAJOR(info_.api_version) == 1)
     throw Error("device '" + info_.name + "' supports only Vulkan 1.0; Vulkan 1.1 is needed");
@@ -95,8 +97,9 @@ void Context::save_pipeline_cache() {
   if (vkGetPipelineCacheData(device_, pipeline_cache_, &size, nullptr) != VK_SUCCESS) return;
   std::vector<char> data(size);
   if (vkGetPipelineCacheData(device_, pipeline_cache_, &size, data.data()) != VK_SUCCESS) return;
-  // Write beside the target and rename, so a crash never leaves half a cache.
-  const std::string tmp = pipeline_cache_path_ + ".tmp";
+  // Write beside the target and rename, so a crash never leaves half a cache; the name is
+  // the process's own, for processes that share a cache (the ranks of a parallel run).
+  const std::string tmp = pipeline_cache_path_ + ".tmp." + std::to_string(getpid());
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
   out.write(data.data(), static_cast<std::streamsize>(size));
   out.close();

@@ -21,6 +21,9 @@ namespace ptn::rt {
 struct ContextOptions {
   // Index or name substring; empty reads PTN_DEVICE, then picks the best device.
   std::string device;
+  // With no device named: the spread-th of the best devices, modulo their number (one device
+  // per process on a machine); -1: the best.
+  int spread = -1;
   // Validation layer with synchronization validation; PTN_VALIDATION=1 also enables it.
   bool validation = false;
   // Lowered limits for testing; PTN_LIMITS (see LimitOverrides::parse) adds to them.

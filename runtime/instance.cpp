@@ -152,14 +152,19 @@ Instance::~Instance() {
   unclaimed_messages += messages_.size();
 }
 
-const DeviceInfo& Instance::select(const std::string& selector_arg) const {
+const DeviceInfo& Instance::select(const std::string& selector_arg, int spread) const {
   std::string selector = selector_arg;
   if (selector.empty())
     if (const char* env = std::getenv("PTN_DEVICE")) selector = env;
   if (selector.empty()) {
-    return *std::min_element(devices_.begin(), devices_.end(), [](const DeviceInfo& a, const DeviceInfo& b) {
-      return type_rank(a.type) < type_rank(b.type);
-    });
+    const DeviceInfo& best = *std::min_element(
+        devices_.begin(), devices_.end(),
+        [](const DeviceInfo& a, const DeviceInfo& b) { return type_rank(a.type) < type_rank(b.type); });
+    if (spread < 0) return best;
+    std::vector<const DeviceInfo*> same;
+    for (const auto& d : devices_)
+      if (type_rank(d.type) == type_rank(best.type)) same.push_back(&d);
+    return *same[static_cast<std::size_t>(spread) % same.size()];
   }
   const bool numeric = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
   for (const auto& d : devices_) {

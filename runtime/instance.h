@@ -35,8 +35,10 @@ class Instance {
   const std::vector<DeviceInfo>& devices() const { return devices_; }
 
   // Picks a device by index ("1") or name substring ("llvmpipe", case-insensitive).
-  // An empty selector reads PTN_DEVICE, then prefers discrete, integrated, virtual, CPU.
-  const DeviceInfo& select(const std::string& selector) const;
+  // An empty selector reads PTN_DEVICE, then prefers discrete, integrated, virtual, CPU;
+  // with spread >= 0 it takes the spread-th device of the preferred type, modulo their
+  // number (one device for each of several processes on a machine).
+  const DeviceInfo& select(const std::string& selector, int spread = -1) const;
 
   // Validation warnings and errors received so far; take() clears them.
   std::vector<std::string> validation_messages() const;

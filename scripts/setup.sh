@@ -10,6 +10,7 @@ scripts/install-packages.sh \
   glslang-tools spirv-tools \
   libeigen3-dev libcli11-dev googletest libgtest-dev libbenchmark-dev \
   libstb-dev nlohmann-json3-dev libtinyobjloader-dev \
+  libopenmpi-dev openmpi-bin \
   python3
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPTN_WERROR=ON

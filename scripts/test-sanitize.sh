@@ -15,10 +15,11 @@ fuzz_seed=${PTN_FUZZ_SEED:-1}
 scripts/install-packages.sh clang libclang-rt-14-dev llvm
 
 # A unity build (the libraries' and programs' sources compiled in batches; never the test
-# binaries): 261 s instead of 338 s on 2 cores. The README's build, scripts/test.sh, compiles
+# binaries): 261 s instead of 338 s on 2 cores. Without MPI: this is the build that checks
+# everything works without it (scripts/test.sh runs the MPI tests). The README's build, scripts/test.sh, compiles
 # every file alone, so a file that leans on another's includes still fails CI there.
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DPTN_SANITIZE=ON -DPTN_WERROR=ON -DPTN_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_UNITY_BUILD=ON
+  -DCMAKE_UNITY_BUILD=ON -DPTN_MPI=OFF
 cmake --build "$build" -j"$(nproc)"
 
 # ctest sets the sanitizers' options itself (cmake/Sanitize.cmake); reports land in files.

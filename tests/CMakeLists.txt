@@ -115,6 +115,17 @@ add_test(NAME kill_resume_pretrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resu
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-pretrain> $<TARGET_FILE:ptn_check_run>)
 set_tests_properties(kill_resume_pretrain PROPERTIES TIMEOUT 400 COST 90)
 
+# Data parallelism on 2 ranks of this machine (docs/distributed.md).
+find_program(MPIRUN mpirun)
+if(PTN_MPI AND MPIRUN)
+  add_test(NAME mpi_train COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train.sh $<TARGET_FILE:ptn-data>
+    $<TARGET_FILE:ptn-train> $<TARGET_FILE:ptn-eval> $<TARGET_FILE:ptn_compare_checkpoints> $<TARGET_FILE:ptn_check_run>)
+  set_tests_properties(mpi_train PROPERTIES TIMEOUT 600 COST 95)
+elseif(NOT PTN_MPI)  # started by a launcher as one of several ranks: says what is missing
+  add_test(NAME error_no_mpi COMMAND ${expect} "started as one of 2 ranks, but this build has no MPI"
+    env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:ptn-train> --data /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
+endif()
+
 # The experiment scripts (docs/results.md) at size tiny, through this build's programs.
 add_test(NAME experiments_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments_tiny.sh $<TARGET_FILE_DIR:ptn-train>)
 set_tests_properties(experiments_tiny PROPERTIES TIMEOUT 900 COST 100)

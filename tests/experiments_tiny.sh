@@ -22,6 +22,8 @@ grep -q '"baselines_from": *"[^"]*data/paper13"' "$t/unseen/multiclass/eval.json
 # Narrow views reached the trainer.
 grep -q 'views[^,]*narrow' "$t/chair-narrow/proj/step-00000004.safetensors" ||
   { echo "chair-narrow did not train on narrow views"; exit 1; }
+tr -d ' \n' <"$t/chair-narrow/test/eval.json" | grep -q '"nn_views":\[0,1,2,3,4,5,6,7\]' ||
+  { echo "chair-narrow's nearest neighbours searched other views"; exit 1; }
 # The tables of docs/results.md, every part present.
 python3 "$repo/scripts/experiments/tables.py" "$t" >"$PTN_EXP_DIR/tables.md"
 [ "$(grep -c '^### Table\|^### Supplementary' "$PTN_EXP_DIR/tables.md")" -eq 4 ] || { echo "tables missing"; exit 1; }

@@ -17,6 +17,7 @@ target_link_libraries(ptn-data PRIVATE ptn_data ptn_app CLI11::CLI11 ptn_warning
 # Trainer building blocks (CPU only): checkpoints, exports and plots.
 add_subdirectory(checkpoint)
 add_subdirectory(export)
+add_subdirectory(dist)
 add_subdirectory(run)
 
 # ptn-train: the training loop (trainer/run/trainer.h).
@@ -33,7 +34,7 @@ add_subdirectory(infer)
 
 # ptn-eval: the paper's protocol on a split, with the mean-shape and nearest-neighbour baselines.
 add_executable(ptn-eval ptn_eval.cpp)
-target_link_libraries(ptn-eval PRIVATE ptn_infer ptn_app CLI11::CLI11 ptn_warnings)
+target_link_libraries(ptn-eval PRIVATE ptn_infer ptn_dist ptn_app CLI11::CLI11 ptn_warnings)
 
 # ptn-predict: one image (a file, or a dataset's view) to .npy, .binvox, .obj and a picture.
 add_executable(ptn-predict ptn_predict.cpp)

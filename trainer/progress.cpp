@@ -12,7 +12,7 @@ Progress::Progress(std::string what, std::uint64_t total, std::string unit, std:
       unit_(std::move(unit)),
       total_(total),
       out_(out),
-      tty_(isatty(fileno(out)) != 0),
+      tty_(out && isatty(fileno(out)) != 0),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 
@@ -59,6 +59,7 @@ void Progress::finish(const std::string& extra) {
 }
 
 void Progress::draw(bool final, const std::string& extra) {
+  if (!out_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? done_ / elapsed : 0;
   // Appends piece by piece: GCC 12 warns falsely (-Wrestrict) on chains of operator+.

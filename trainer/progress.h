@@ -13,7 +13,8 @@ namespace ptn {
 
 class Progress {
  public:
-  // `what` names the task ("chair train"), `unit` the things counted ("objects").
+  // `what` names the task ("chair train"), `unit` the things counted ("objects"); a null
+  // `out` draws nothing (the ranks of a parallel run other than rank 0).
   Progress(std::string what, std::uint64_t total, std::string unit, std::FILE* out = stderr);
   // Sets the count done so far and redraws if due; `extra` is appended to the line.
   void update(std::uint64_t done, const std::string& extra = {});

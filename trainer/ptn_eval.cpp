@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "trainer/cli.h"
 #include "trainer/data/error.h"
 #include "trainer/data/render/image_io.h"
+#include "trainer/dist/world.h"
 #include "trainer/infer/baselines.h"
 #include "trainer/infer/error.h"
 #include "trainer/infer/figure.h"
@@ -28,6 +30,7 @@
 #include "trainer/infer/tally.h"
 #include "trainer/progress.h"
 #include "trainer/run/batch.h"
+#include "trainer/run/options.h"
 
 namespace fs = std::filesystem;
 using namespace ptn;
@@ -39,7 +42,7 @@ struct EvalOptions {
   std::vector<fs::path> checkpoints;
   std::vector<std::string> names;  // one a checkpoint, or none: "model", or "model1", "model2", ...
   fs::path data, baselines_from, out = "eval";
-  std::string split = "test";
+  std::string split = "test", nn_views = "all";
   std::uint32_t limit = 0, batch = 24, nn_samples = 2000, figure = 0;
   rt::ContextOptions context;
 };
@@ -101,7 +104,7 @@ data::Image qualitative_figure(const data::Dataset& test, const std::vector<std:
   return infer::comparison_figure(rows, names);
 }
 
-int run_eval(const EvalOptions& o) {
+int run_eval(const EvalOptions& o, const dist::World& world) {
   const std::vector<std::string> names = model_names(o);
   std::vector<ckpt::Checkpoint> checkpoints;
   for (const fs::path& p : o.checkpoints) checkpoints.push_back(infer::read_model_checkpoint(p));
@@ -117,16 +120,18 @@ int run_eval(const EvalOptions& o) {
   for (const std::uint32_t r : records)
     for (std::uint32_t v = 0; v < views; ++v) inputs.push_back({r, v});
 
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out, ec))
-    throw InferError(o.out.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
   const fs::path json_path = o.out / "eval.json", csv_path = o.out / "iou_per_view.csv",
                  png_path = o.out / "iou_per_view.png", md_path = o.out / "eval.md",
                  figure_path = o.out / "qualitative.png";
   std::vector<fs::path> outputs{json_path, csv_path, png_path, md_path};
   if (o.figure > 0) outputs.push_back(figure_path);
-  infer::check_writable(outputs);
+  if (world.root()) {  // rank 0 writes the report
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec || !fs::is_directory(o.out, ec))
+      throw InferError(o.out.string() + ": cannot create the output directory" + (ec ? ": " + ec.message() : ""));
+    infer::check_writable(outputs);
+  }
 
   rt::Context context(o.context);
   std::vector<std::unique_ptr<infer::Predictor>> predictors;
@@ -138,12 +143,19 @@ int run_eval(const EvalOptions& o) {
 
   // Baselines from the training split (of --baselines-from where given).
   const std::vector<float> mean = infer::mean_shape(train);
-  const std::vector<run::Sample> candidates = infer::training_subsample(train, o.nn_samples);
+  std::vector<std::uint32_t> nn_views;
+  try {
+    nn_views = run::view_subset(o.nn_views, train.info().views);
+  } catch (const std::invalid_argument& e) {
+    throw InferError(std::string("--nn-views: ") + e.what());
+  }
+  const std::vector<run::Sample> candidates = infer::training_subsample(train, o.nn_samples, nn_views);
   std::vector<float> candidate_images = infer::sample_images(train, candidates);
   const infer::NearestIndex by_codes(encoder.encode(candidate_images), encoder.dim());
   const infer::NearestIndex by_pixels(std::move(candidate_images), infer::kImageFloats);
 
-  const std::string n_cand = std::to_string(candidates.size());
+  const std::string n_cand = std::to_string(candidates.size()) + " training pairs" +
+                             (o.nn_views == "all" ? "" : " (views " + o.nn_views + ")");
   std::vector<infer::Method> methods;
   for (std::size_t i = 0; i < P; ++i)
     methods.push_back({names[i], o.checkpoints[i].string() + " (f_dim " +
@@ -154,19 +166,26 @@ int run_eval(const EvalOptions& o) {
                      "volume of the training (object, view) whose 64x64 RGB input is nearest in L2 over pixels, "
                      "among " +
                          n_cand +
-                         " training pairs (the paper used VGG fc6 features, which cannot be "
+                         " (the paper used VGG fc6 features, which cannot be "
                          "downloaded here)"});
   methods.push_back({"nn_identity", "volume of the training (object, view) nearest by " +
                                         std::string(P == 1 ? "the model's " : names[0] + "'s ") +
                                         std::to_string(encoder.dim()) +
                                         "-value identity code (encoder.identity), "
                                         "among the same " +
-                                        n_cand + " pairs"});
+                                        n_cand});
   infer::IouTally tally(methods, views, test.info().categories);
 
-  Progress progress("eval " + o.split, inputs.size(), "inputs");
+  // Chunk c of o.batch inputs goes to rank c % N; each rank's IoUs (a row of methods per
+  // input) come to rank 0, which tallies them in input order, as one rank alone does.
+  const std::size_t M = methods.size(), N = static_cast<std::size_t>(world.size());
+  const std::size_t chunks = (inputs.size() + o.batch - 1) / o.batch;
+  Progress progress("eval " + o.split, inputs.size(), "inputs", world.root() ? stderr : nullptr);
+  std::vector<double> mine;
+  double model_sum = 0;  // this rank's, for the progress line
   std::vector<float> neighbour(infer::kVolumeFloats);
-  for (std::size_t first = 0; first < inputs.size(); first += o.batch) {
+  for (std::size_t c = static_cast<std::size_t>(world.rank()); c < chunks; c += N) {
+    const std::size_t first = c * o.batch;
     const std::span<const run::Sample> chunk =
         std::span(inputs).subspan(first, std::min<std::size_t>(o.batch, inputs.size() - first));
     const std::vector<float> images = infer::sample_images(test, chunk);
@@ -177,22 +196,34 @@ int run_eval(const EvalOptions& o) {
     const std::vector<std::size_t> nn_codes = by_codes.nearest(encoder.encode(images));
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       const std::span<const float> t = std::span(truth).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats);
-      const std::uint32_t view = chunk[i].view, category = test.record(chunk[i].record).category;
       for (std::size_t m = 0; m < P; ++m)
-        tally.add(m, view, category,
-                  infer::voxel_iou(std::span(predicted[m]).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats), t));
-      tally.add(P, view, category, infer::voxel_iou(mean, t));
+        mine.push_back(
+            infer::voxel_iou(std::span(predicted[m]).subspan(i * infer::kVolumeFloats, infer::kVolumeFloats), t));
+      model_sum += mine[mine.size() - P];
+      mine.push_back(infer::voxel_iou(mean, t));
       train_volume(train, candidates[nn_pixels[i]], neighbour);
-      tally.add(P + 1, view, category, infer::voxel_iou(neighbour, t));
+      mine.push_back(infer::voxel_iou(neighbour, t));
       train_volume(train, candidates[nn_codes[i]], neighbour);
-      tally.add(P + 2, view, category, infer::voxel_iou(neighbour, t));
+      mine.push_back(infer::voxel_iou(neighbour, t));
     }
     char extra[64];
-    std::snprintf(extra, sizeof extra, "%s IoU %.4f", names[0].c_str(), tally.mean(0));
-    progress.update(first + chunk.size(), extra);
+    std::snprintf(extra, sizeof extra, "%s IoU %.4f", names[0].c_str(), model_sum / (mine.size() / M));
+    progress.update(std::min(inputs.size(), (c + 1) * o.batch), extra);
   }
-  progress.finish();
+  const std::vector<double> all = world.gather(mine);
   infer::check_validation(context);
+  if (!world.root()) return 0;
+  std::vector<std::size_t> start(N + 1, 0);  // where each rank's rows begin in `all`
+  for (std::size_t c = 0; c < chunks; ++c)
+    start[c % N + 1] += std::min<std::size_t>(o.batch, inputs.size() - c * o.batch);
+  for (std::size_t r = 1; r <= N; ++r) start[r] += start[r - 1];
+  for (std::size_t c = 0; c < chunks; ++c)
+    for (std::size_t i = c * o.batch; i < std::min<std::size_t>(inputs.size(), (c + 1) * o.batch); ++i) {
+      const double* row = &all[(start[c % N] + (c / N) * o.batch + i - c * o.batch) * M];
+      const std::uint32_t view = inputs[i].view, category = test.record(inputs[i].record).category;
+      for (std::size_t m = 0; m < M; ++m) tally.add(m, view, category, row[m]);
+    }
+  progress.finish();
 
   std::printf("%s split of %s: %zu objects x %u views = %zu inputs, IoU at 0.5\n", o.split.c_str(),
               o.data.string().c_str(), objects, views, inputs.size());
@@ -210,6 +241,7 @@ int run_eval(const EvalOptions& o) {
   info.objects = objects;
   info.inputs = inputs.size();
   info.nn_candidates = candidates.size();
+  info.nn_views = nn_views;
   infer::write_text(csv_path, infer::view_csv(tally, view_angles));
   data::write_png(png_path, infer::view_plot(tally, view_angles));
   infer::write_text(json_path, infer::eval_json(tally, view_angles, info));
@@ -223,6 +255,8 @@ int run_eval(const EvalOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::optional<dist::World> world;
+  if (const int status = ptn::run_reporting_errors([&] { return world.emplace(argc, argv), 0; })) return status;
   CLI::App app("ptn-eval: IoU of a trained PTN model on a dataset split, with the paper's baselines");
   EvalOptions o;
   app.add_option("--checkpoint", o.checkpoints, "model checkpoint (.safetensors); repeat it to compare several")
@@ -248,8 +282,15 @@ int main(int argc, char** argv) {
   app.add_option("--nn-samples", o.nn_samples, "training (object, view) pairs searched by the nearest neighbours")
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str();
+  app.add_option("--nn-views", o.nn_views,
+                 "training views the nearest neighbours search: all, narrow, sparse or a list such as 0,3,6 (the "
+                 "model's --views, for chair-N and chair-S)")
+      ->capture_default_str();
   app.add_option("--device", o.context.device, "device index or name substring (default: $PTN_DEVICE, else the best)");
   app.add_flag("--validation", o.context.validation, "enable the validation layer with synchronization checks");
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
-  return ptn::run_reporting_errors([&] { return run_eval(o); });
+  return ptn::dist::run_ranked(*world, [&] {
+    o.context.spread = world->parallel() ? world->local_rank() : -1;  // one device per rank on a machine
+    return run_eval(o, *world);
+  });
 }

@@ -1,14 +1,19 @@
-// ptn-train: trains PTN on a dataset made by ptn-data (docs/training.md).
+// ptn-train: trains PTN on a dataset made by ptn-data (docs/training.md); under mpirun,
+// one model on several ranks (docs/distributed.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 
 #include "runtime/context.h"
 #include "trainer/cli.h"
+#include "trainer/dist/world.h"
 #include "trainer/run/train_cli.h"
 #include "trainer/run/trainer.h"
 
 int main(int argc, char** argv) {
+  std::optional<ptn::dist::World> world;
+  if (const int status = ptn::run_reporting_errors([&] { return world.emplace(argc, argv), 0; })) return status;
   ptn::run::TrainCommandLine cl;
   // A preset first (--config NAME sets the defaults), then a config file, then the flags.
   for (int i = 1; i + 1 < argc; ++i)
@@ -21,7 +26,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ptn-train: trains Perspective Transformer Nets on a ptn-data dataset"};
   ptn::run::add_train_options(app, cl);
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
-  return ptn::run_reporting_errors([&]() -> int {
+  return ptn::dist::run_ranked(*world, [&]() -> int {
     ptn::run::TrainOptions& o = cl.options;
     if (cl.resume.empty() == cl.out.empty())
       throw std::invalid_argument("give either --out (a new run) or --resume (a run to continue)");
@@ -30,8 +35,9 @@ int main(int argc, char** argv) {
     if (!cl.resume.empty() && cl.steps->count() == 0) o.steps = 0;  // a resume keeps the run's own --steps
     ptn::rt::ContextOptions co;
     co.device = cl.device;
+    co.spread = world->parallel() ? world->local_rank() : -1;  // one device per rank on a machine
     co.validation = cl.validation;
     ptn::rt::Context ctx(co);
-    return ptn::run::train(ctx, o, cl.resume.empty() ? cl.out : cl.resume, !cl.resume.empty());
+    return ptn::run::train(ctx, *world, o, cl.resume.empty() ? cl.out : cl.resume, !cl.resume.empty());
   });
 }

@@ -23,6 +23,6 @@ data=$root/data/chair
 exp_data "$data" chair chair "$objects" --val-share 0.1
 exp_encoder "$root/pretrain/chair-$views" "$views" "$data"
 
-exp_losses "$dir" "$data" --views "$views" "${encoder[@]}"
+exp_losses "$dir" "$data" "$views" "${encoder[@]}"
 cat "$dir/test/eval.md"
 echo "chair-$views ($size) in $(exp_elapsed "$start"): $dir/test/eval.md, $dir/train/eval.md, $dir/test/qualitative.png"

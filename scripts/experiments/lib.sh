@@ -90,19 +90,22 @@ exp_encoder() {
   encoder=(--encoder "$(ls "$run"/step-*.safetensors | sort | tail -n 1)" --freeze-encoder)
 }
 
-# exp_losses DIR DATA [ptn-train options]: PTN-Proj, PTN-Comb and CNN-Vol trained on DATA
-# into DIR/proj, DIR/comb and DIR/vol, then evaluated side by side on DATA's test split
-# (with the figure) into DIR/test and on $train_eval training objects into DIR/train.
+# exp_losses DIR DATA VIEWS [ptn-train options]: PTN-Proj, PTN-Comb and CNN-Vol trained on
+# DATA's VIEWS (all, narrow, sparse) into DIR/proj, DIR/comb and DIR/vol, then evaluated side
+# by side, from all views, on DATA's test split (with the figure) into DIR/test and on
+# $train_eval training objects into DIR/train; the nearest neighbours search the training
+# objects from VIEWS only, as the models saw them.
 exp_losses() {
-  local dir=$1 data=$2 loss
-  shift 2
+  local dir=$1 data=$2 views=$3 loss
+  shift 3
   local checkpoints=()
   for loss in proj comb vol; do
-    exp_train "$dir/$loss" "$steps" --data "$data" --loss "$loss" "$@"
+    exp_train "$dir/$loss" "$steps" --data "$data" --loss "$loss" --views "$views" "$@"
     checkpoints+=(--checkpoint "$(exp_checkpoint "$dir/$loss" "$steps")" --name "$loss")
   done
-  exp_eval "$dir/test" "${checkpoints[@]}" --data "$data" --split test --figure "$figure"
-  exp_eval "$dir/train" "${checkpoints[@]}" --data "$data" --split train --limit "$train_eval"
+  local common=("${checkpoints[@]}" --data "$data" --nn-views "$views")
+  exp_eval "$dir/test" "${common[@]}" --split test --figure "$figure"
+  exp_eval "$dir/train" "${common[@]}" --split train --limit "$train_eval"
 }
 
 # exp_eval OUT [ptn-eval options]: one ptn-eval run, skipped when OUT holds its eval.json.

@@ -24,6 +24,6 @@ data=$root/data/paper13
 exp_data "$data" paper13 paper13 "$per_category" --val-share 0.1
 exp_encoder "$root/pretrain/paper13" all "$data"
 
-exp_losses "$dir" "$data" "${encoder[@]}"
+exp_losses "$dir" "$data" all "${encoder[@]}"
 cat "$dir/test/eval.md"
 echo "multiclass ($size) in $(exp_elapsed "$start"): $dir/test/eval.md, $dir/train/eval.md"

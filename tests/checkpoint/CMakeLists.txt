@@ -12,3 +12,7 @@ gtest_discover_tests(ptn_checkpoint_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIM
 # Reads back every checkpoint of a run directory, for tests/kill_resume.sh.
 add_executable(ptn_check_run check_run.cpp)
 target_link_libraries(ptn_check_run PRIVATE ptn_checkpoint ptn_warnings)
+
+# Compares two checkpoints' tensors, for tests/mpi_train.sh.
+add_executable(ptn_compare_checkpoints compare_checkpoints.cpp)
+target_link_libraries(ptn_compare_checkpoints PRIVATE ptn_checkpoint ptn_warnings)

@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     PTN_FUZZ_CHECK(TrainOptions::from_json(o.to_json()).to_json() == o.to_json());
     o.validate();
     o.lambdas();
-    o.view_indices(24, 15.0);
+    ptn::run::view_subset(o.views, 24, 15.0);
   } catch (const nlohmann::json::exception&) {
   } catch (const std::invalid_argument&) {
   }

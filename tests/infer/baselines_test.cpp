@@ -62,21 +62,38 @@ TEST(Baselines, MeanShapeIsTheVoxelwiseMean) {
 TEST(Baselines, SubsampleIsEvenAndBounded) {
   data::TempDir dir("ptn_infer");
   const data::Dataset d = data::Dataset::open(write_tiny(dir.path));
-  const std::vector<run::Sample> four = training_subsample(d, 4);  // pairs floor(i * 6 / 4) = 0, 1, 3, 4
+  const std::vector<std::uint32_t> both{0, 1};
+  const std::vector<run::Sample> four = training_subsample(d, 4, both);  // pairs floor(i * 6 / 4) = 0, 1, 3, 4
   ASSERT_EQ(four.size(), 4u);
   const std::uint32_t want[4][2] = {{0, 0}, {0, 1}, {1, 1}, {2, 0}};
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(four[i].record, want[i][0]) << i;
     EXPECT_EQ(four[i].view, want[i][1]) << i;
   }
-  EXPECT_EQ(training_subsample(d, 100).size(), 6u);
-  EXPECT_EQ(training_subsample(d, 1).size(), 1u);
+  EXPECT_EQ(training_subsample(d, 100, both).size(), 6u);
+  EXPECT_EQ(training_subsample(d, 1, both).size(), 1u);
+}
+
+TEST(Baselines, SubsampleKeepsToTheGivenViews) {
+  data::TempDir dir("ptn_infer");
+  const data::Dataset d = data::Dataset::open(write_tiny(dir.path));
+  const std::vector<std::uint32_t> second{1};
+  const std::vector<run::Sample> all = training_subsample(d, 100, second);
+  ASSERT_EQ(all.size(), 3u);  // every record, from view 1 only
+  for (std::uint32_t r = 0; r < 3; ++r) {
+    EXPECT_EQ(all[r].record, r);
+    EXPECT_EQ(all[r].view, 1u);
+  }
+  const std::vector<run::Sample> two = training_subsample(d, 2, second);  // pairs 0 and 1 of 3
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1].record, 1u);
+  EXPECT_EQ(two[1].view, 1u);
 }
 
 TEST(Baselines, PixelNeighbourFindsTheSameObject) {
   data::TempDir dir("ptn_infer");
   const data::Dataset d = data::Dataset::open(write_tiny(dir.path));
-  const std::vector<run::Sample> candidates = training_subsample(d, 100);
+  const std::vector<run::Sample> candidates = training_subsample(d, 100, std::vector<std::uint32_t>{0, 1});
   const NearestIndex index(sample_images(d, candidates), kImageFloats);
   EXPECT_EQ(index.size(), 6u);
   // Record 1 view 1 (grey 130), brightened a little: nearest is still candidate 3 = (1, 1).

@@ -52,10 +52,11 @@ TEST(Report, CsvTableAndJson) {
   EXPECT_NE(md.find("- `nn`: n"), std::string::npos) << md;
 
   const nlohmann::json j =
-      nlohmann::json::parse(eval_json(t, kViews, EvalInfo{"c", "d", "test", 2, 2, 3, 6, 0.5f, {"c"}, "e"}));
+      nlohmann::json::parse(eval_json(t, kViews, EvalInfo{"c", "d", "test", 2, 2, 3, 6, 0.5f, {"c"}, "e", {0, 3}}));
   EXPECT_EQ(j["inputs"], 3);
   EXPECT_EQ(j["checkpoints"], nlohmann::json::array({"c"}));
   EXPECT_EQ(j["baselines_from"], "e");
+  EXPECT_EQ(j["nn_views"], nlohmann::json::array({0, 3}));
   EXPECT_DOUBLE_EQ(j["methods"]["model"]["mean_iou"].get<double>(), 1.75 / 3);
   EXPECT_DOUBLE_EQ(j["methods"]["nn"]["per_category"]["chair"]["mean_iou"].get<double>(), 0.25);
   EXPECT_FALSE(j["methods"]["nn"]["per_category"].contains("lamp"));

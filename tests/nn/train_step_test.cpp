@@ -3,6 +3,7 @@
 // steps with Adam against the same steps on the CPU, a frozen encoder that stays put,
 // bit-identical results run after run, and Adam's flag that finds NaN and Inf.
 #include <cmath>
+#include <functional>
 
 #include "nn/adam.h"
 #include "nn/losses.h"
@@ -207,6 +208,58 @@ TEST_F(TrainStepTest, PipelinedStepsMatchStepsRunOneByOne) {
   const auto [piped, l2] = train(true);
   EXPECT_EQ(l1, l2);
   EXPECT_EQ(one, piped) << "pipelined steps changed the parameters";
+}
+
+// With an exchange (data parallelism), the step hands over the trained gradient and the two
+// losses and applies what comes back: an exchange that returns them unchanged (one replica)
+// is the local step, bit for bit; one that turns the gradient round moves the weights otherwise.
+TEST_F(TrainStepTest, ExchangedStepsMatchLocalStepsAndApplyTheExchange) {
+  for (const bool frozen : {false, true}) {
+    std::size_t handed = 0;
+    auto train = [&](std::function<void(std::span<float>)> exchange) {
+      nn::PtnModel model(ctx(), tiny());
+      nn::TrainConfig c = comb(true);
+      c.train_encoder = !frozen;
+      c.adam.lr = 1e-2f;
+      std::vector<float> seen;
+      if (exchange)
+        c.exchange = [&, exchange](std::span<float> v) {
+          handed = v.size();
+          seen.assign(v.end() - 2, v.end());
+          exchange(v);
+        };
+      nn::TrainStep step(ctx(), model, c);
+      EXPECT_EQ(step.pipelined(), !exchange);
+      ctx().upload(model.parameters().all_values().view, spread_parameters(model.parameters(), 9));
+      std::vector<float> losses;
+      for (std::uint32_t s = 1; s <= 3; ++s) {
+        const nn::StepLosses l = step.run(s, fill_batch(step, 40 + s));
+        losses.insert(losses.end(), {l.projection, l.volume});
+        if (exchange) {
+          EXPECT_EQ(seen, std::vector<float>(losses.end() - 2, losses.end()));
+        }
+      }
+      std::vector<float> values = ctx().download<float>(model.parameters().all_values().view);
+      if (exchange) {  // one step in flight at most
+        step.submit(4, fill_batch(step, 44));
+        EXPECT_THROW(step.submit(5, fill_batch(step, 45)), rt::Error);
+        step.collect();
+      }
+      return std::make_pair(values, losses);
+    };
+    const auto [local, l1] = train(nullptr);
+    const auto [same, l2] = train([](std::span<float>) {});
+    nn::PtnModel probe(ctx(), tiny());
+    EXPECT_EQ(handed, probe.parameters().size() - (frozen ? probe.decoder_offset() : 0) + 2)
+        << "the trained gradient and the two losses";
+    EXPECT_EQ(l1, l2);
+    EXPECT_EQ(local, same) << "an exchange that changes nothing changed the parameters";
+    const auto [reversed, l3] = train([](std::span<float> v) {
+      for (float& x : v.first(v.size() - 2)) x = -x;
+    });
+    EXPECT_EQ(l1[0], l3[0]) << "the first step's loss comes before any update";
+    EXPECT_NE(local, reversed) << "the exchanged gradient was not applied";
+  }
 }
 
 TEST_F(TrainStepTest, SubmitChecksTheBatchAndTheStepsInFlight) {

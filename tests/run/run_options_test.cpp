@@ -21,16 +21,16 @@ TEST(TrainOptions, LossNamesGiveThePapersWeights) {
 
 TEST(TrainOptions, ViewSubsetsOfThePaper) {
   TrainOptions o;
-  EXPECT_EQ(o.view_indices(24, 15).size(), 24u);
+  EXPECT_EQ(view_subset(o.views, 24, 15).size(), 24u);
   o.views = "narrow";  // chair-N: 0 .. 105 degrees
-  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(view_subset(o.views, 24, 15), (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7}));
   o.views = "sparse";  // chair-S: every 45 degrees
-  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 3, 6, 9, 12, 15, 18, 21}));
+  EXPECT_EQ(view_subset(o.views, 24, 15), (std::vector<std::uint32_t>{0, 3, 6, 9, 12, 15, 18, 21}));
   o.views = "0,6,12";
-  EXPECT_EQ(o.view_indices(24, 15), (std::vector<std::uint32_t>{0, 6, 12}));
+  EXPECT_EQ(view_subset(o.views, 24, 15), (std::vector<std::uint32_t>{0, 6, 12}));
   for (const char* bad : {"0,24", "a", "1,,2", ""}) {
     o.views = bad;
-    EXPECT_THROW(o.view_indices(24, 15), std::invalid_argument) << bad;
+    EXPECT_THROW(view_subset(o.views, 24, 15), std::invalid_argument) << bad;
   }
 }
 

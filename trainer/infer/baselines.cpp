@@ -23,8 +23,9 @@ std::vector<float> mean_shape(const data::Dataset& train) {
   return mean;
 }
 
-std::vector<run::Sample> training_subsample(const data::Dataset& train, std::size_t max_pairs) {
-  const std::size_t views = train.info().view_count(), total = train.size() * views;
+std::vector<run::Sample> training_subsample(const data::Dataset& train, std::size_t max_pairs,
+                                            std::span<const std::uint32_t> views) {
+  const std::size_t total = train.size() * views.size();
   const std::size_t n = std::min(total, max_pairs);
   std::vector<run::Sample> out;
   out.reserve(n);
@@ -32,7 +33,7 @@ std::vector<run::Sample> training_subsample(const data::Dataset& train, std::siz
     // Pair floor(i * total / n): strictly increasing, first pair 0, spread evenly
     // (i * total stays far below 2^64 for any subsample size in use).
     const std::size_t p = static_cast<std::size_t>(std::uint64_t{i} * total / n);
-    out.push_back({static_cast<std::uint32_t>(p / views), static_cast<std::uint32_t>(p % views)});
+    out.push_back({static_cast<std::uint32_t>(p / views.size()), views[p % views.size()]});
   }
   return out;
 }

@@ -16,10 +16,11 @@ namespace ptn::infer {
 // 0.5 by the IoU, it is the mean-shape prediction for any input.
 std::vector<float> mean_shape(const data::Dataset& train);
 
-// At most max_pairs (object, view) pairs of `train`, evenly spaced over all of them in
-// (record, view) order, so that every object and every view is represented; all pairs when
-// they are no more. Deterministic.
-std::vector<run::Sample> training_subsample(const data::Dataset& train, std::size_t max_pairs);
+// At most max_pairs (object, view) pairs of `train` among the given views (not empty, each
+// below the view count), evenly spaced over all of them in (record, view) order, so that every
+// object and every view is represented; all pairs when they are no more. Deterministic.
+std::vector<run::Sample> training_subsample(const data::Dataset& train, std::size_t max_pairs,
+                                            std::span<const std::uint32_t> views);
 
 // Input images [n, 3, 64, 64] in [-1, 1] of the samples (the model's input, and the
 // pixel features of the nearest-neighbour baseline).

@@ -142,6 +142,7 @@ std::string eval_json(const IouTally& tally, const std::vector<nn::View>& views,
   j["inputs"] = info.inputs;
   j["threshold"] = info.threshold;
   j["nn_candidates"] = info.nn_candidates;
+  j["nn_views"] = info.nn_views;
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (std::size_t m = 0; m < tally.methods().size(); ++m) {
     nlohmann::ordered_json e;

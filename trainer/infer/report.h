@@ -22,6 +22,7 @@ struct EvalInfo {
   float threshold = 0.5f;
   std::vector<std::string> checkpoints;  // every model evaluated (checkpoint: the first)
   std::string baselines_from;            // the dataset whose train split the baselines come from
+  std::vector<std::uint32_t> nn_views;   // the views the neighbours' training pairs are seen from
 };
 
 // Mean IoU per method (rows): overall and per category (columns), with instance counts.

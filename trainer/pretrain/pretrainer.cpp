@@ -187,8 +187,7 @@ int pretrain(rt::Context& ctx, PretrainOptions o, const fs::path& run_dir, bool 
   std::optional<data::Dataset> val_set;
   if (fs::exists(o.data / "val.ptnd")) val_set.emplace(data::Dataset::open(o.data / "val.ptnd"));
   const data::DatasetInfo& info = train_set.info();
-  const double azimuth_step = info.views.size() > 1 ? info.views[1].azimuth - info.views[0].azimuth : 15.0;
-  const std::vector<std::uint32_t> allowed = run::view_subset(o.views, info.view_count(), azimuth_step);
+  const std::vector<std::uint32_t> allowed = run::view_subset(o.views, info.views);
   const std::vector<std::uint32_t> stages = o.stages(), batches = o.stage_batches();
   const std::vector<std::uint64_t> steps = o.stage_steps();
   std::vector<run::ViewWalks> walks;  // every stage's, before any work: a curriculum the views cannot take stops here

@@ -44,8 +44,9 @@ std::pair<float, float> TrainOptions::lambdas() const {
   return {p, v};
 }
 
-std::vector<std::uint32_t> TrainOptions::view_indices(std::uint32_t stored, double azimuth_step) const {
-  return view_subset(views, stored, azimuth_step);
+std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored) {
+  const double step = stored.size() > 1 ? stored[1].azimuth - stored[0].azimuth : 15.0;
+  return view_subset(views, static_cast<std::uint32_t>(stored.size()), step);
 }
 
 std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step) {

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "nn/camera.h"
+
 namespace ptn::run {
 
 struct TrainOptions {
@@ -33,8 +35,6 @@ struct TrainOptions {
 
   // The (lambda_proj, lambda_vol) pair in effect.
   std::pair<float, float> lambdas() const;
-  // The supervising view indices among `stored` views.
-  std::vector<std::uint32_t> view_indices(std::uint32_t stored, double azimuth_step) const;
   // Throws std::invalid_argument naming the first bad setting.
   void validate() const;
 
@@ -43,8 +43,10 @@ struct TrainOptions {
 };
 
 // The view indices among `stored` views that `views` names (all, narrow, sparse or a list);
-// throws std::invalid_argument for a bad list. TrainOptions::view_indices and ptn-pretrain use it.
+// throws std::invalid_argument for a bad list.
 std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step);
+// The same among a dataset's stored views, whose azimuth step is that of its first two.
+std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored);
 
 // Applies a named preset: "paper" (f_dim 64, batch 6, 24 views, the original's recipe)
 // or "small" (f_dim 16, batch 6, 24 views, He initialisation, output bias -3, lr 1e-3,

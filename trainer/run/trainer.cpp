@@ -13,6 +13,7 @@
 #include "trainer/checkpoint/file.h"
 #include "trainer/checkpoint/run_dir.h"
 #include "trainer/data/rng.h"
+#include "trainer/dist/world.h"
 #include "trainer/progress.h"
 #include "trainer/run/batch.h"
 #include "trainer/run/model_io.h"
@@ -40,14 +41,16 @@ void fill_batch(const data::Dataset& d, HostBatch& b, const nn::TrainStep& step)
   fill_volumes(d, b.samples, b.volumes);
 }
 
-// Mean IoU (threshold 0.5) of up to `objects` validation objects seen from view 0.
-double evaluate(rt::Context& ctx, const nn::PtnModel& model, rt::Graph& forward, const data::Dataset& val,
-                std::uint32_t objects) {
-  const std::uint32_t B = model.config().batch;
+// Mean IoU (threshold 0.5) of up to `objects` validation objects seen from view 0, on rank 0
+// (NaN elsewhere). The model's batches go to the ranks in turn; rank 0 adds the IoUs up in
+// object order, as one rank alone does.
+double evaluate(rt::Context& ctx, const dist::World& world, const nn::PtnModel& model, rt::Graph& forward,
+                const data::Dataset& val, std::uint32_t objects) {
+  const std::uint32_t B = model.config().batch, N = static_cast<std::uint32_t>(world.size());
   const auto n = static_cast<std::uint32_t>(objects ? std::min<std::size_t>(objects, val.size()) : val.size());
   const std::size_t voxels = std::size_t{nn::kVoxels} * nn::kVoxels * nn::kVoxels;
-  double sum = 0;
-  for (std::uint32_t first = 0; first < n; first += B) {
+  std::vector<double> mine;
+  for (std::uint32_t first = world.rank() * B; first < n; first += N * B) {
     std::vector<Sample> batch;
     for (std::uint32_t b = 0; b < B; ++b) batch.push_back({std::min(first + b, n - 1), 0});
     std::vector<float> images(model.input().numel()), truth(B * voxels);
@@ -59,14 +62,40 @@ double evaluate(rt::Context& ctx, const nn::PtnModel& model, rt::Graph& forward,
     std::vector<double> iou(B);
     std::vector<std::uint32_t> counts(2 * B);
     nn::iou_reference(pred, truth, B, 0.5f, iou, counts);
-    for (std::uint32_t b = 0; b < B && first + b < n; ++b) sum += iou[b];
+    for (std::uint32_t b = 0; b < B && first + b < n; ++b) mine.push_back(iou[b]);
   }
+  const std::vector<double> all = world.gather(mine);  // rank r's batches r, r + N, ...
+  if (!world.root()) return NAN;
+  std::vector<std::size_t> start(N, 0);  // where each rank's IoUs begin in `all`
+  for (std::uint32_t first = 0, i = 0; first < n; first += B, ++i)
+    if (i % N + 1 < N) start[i % N + 1] += std::min(B, n - first);
+  for (std::uint32_t r = 1; r < N; ++r) start[r] += start[r - 1];
+  double sum = 0;
+  for (std::uint32_t first = 0, i = 0; first < n; first += B, ++i)
+    for (std::uint32_t b = 0; b < B && first + b < n; ++b) sum += all[start[i % N] + (i / N) * B + b];
   return n ? sum / n : NAN;
+}
+
+// The parameters of every rank must be rank 0's: they start equal and take the same
+// updates, unless the ranks' devices compute differently (docs/distributed.md).
+void check_replicas(rt::Context& ctx, const dist::World& world, const nn::PtnModel& model, std::uint64_t step) {
+  if (!world.parallel()) return;
+  const std::vector<std::uint32_t> words = ctx.download<std::uint32_t>(model.parameters().all_values().view);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the words
+  for (const std::uint32_t w : words) h = (h ^ w) * 1099511628211ull;
+  const std::vector<double> mine{static_cast<double>(h >> 32), static_cast<double>(h & 0xffffffffu)};
+  const std::vector<double> all = world.gather(mine);
+  for (std::size_t r = 1; r < all.size() / 2; ++r)
+    if (all[2 * r] != all[0] || all[2 * r + 1] != all[1])
+      throw std::runtime_error("the parameters of rank " + std::to_string(r) + " differ from rank 0's at step " +
+                               std::to_string(step) +
+                               ": the ranks' devices do not compute alike (docs/distributed.md)");
 }
 
 }  // namespace
 
-int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume) {
+int train(rt::Context& ctx, const dist::World& world, TrainOptions o, const fs::path& run_dir, bool resume) {
+  const bool root = world.root();
   std::uint64_t start_step = 0;
   std::uint64_t rng_state = o.seed;
   ckpt::Checkpoint resumed;
@@ -76,7 +105,8 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     if (!latest.path)  // one line, with the newest file's problem: the likely cause
       throw std::runtime_error(run_dir.string() + ": no readable checkpoint to resume from" +
                                (latest.skipped.empty() ? "" : " (newest: " + latest.skipped.front() + ")"));
-    for (const std::string& s : latest.skipped) std::fprintf(stderr, "warning: %s\n", s.c_str());
+    if (root)
+      for (const std::string& s : latest.skipped) std::fprintf(stderr, "warning: %s\n", s.c_str());
     resumed = std::move(latest.checkpoint);
     resumed_from = *latest.path;
     checkpoint_f_dim(resumed, resumed_from.string());  // a PTN checkpoint of a format this reads
@@ -94,6 +124,11 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
       throw std::runtime_error(run_dir.string() + ": already holds checkpoints; use --resume to continue it");
   }
   o.validate();
+  const auto ranks = static_cast<std::uint32_t>(world.size());
+  if (o.batch % ranks != 0)
+    throw std::invalid_argument("--batch " + std::to_string(o.batch) + " does not divide over " +
+                                std::to_string(ranks) + " ranks: the batch is global, each rank takes an equal share");
+  const std::uint32_t local_batch = o.batch / ranks;
 
   const data::Dataset train_set = data::Dataset::open(o.data / "train.ptnd");
   check_dataset(train_set, train_set.info().mask_width);
@@ -101,13 +136,12 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   if (fs::exists(o.data / "val.ptnd")) val_set.emplace(data::Dataset::open(o.data / "val.ptnd"));
   if (val_set) check_dataset(*val_set, train_set.info().mask_width);
   const data::DatasetInfo& info = train_set.info();
-  const double azimuth_step = info.views.size() > 1 ? info.views[1].azimuth - info.views[0].azimuth : 15.0;
 
-  nn::PtnModel model(ctx, {o.f_dim, o.batch});
+  nn::PtnModel model(ctx, {o.f_dim, local_batch});
   nn::TrainConfig tc;
   tc.camera = info.camera;
   tc.stored_views = info.views;
-  tc.views = o.view_indices(info.view_count(), azimuth_step);
+  tc.views = view_subset(o.views, info.views);
   tc.depth_samples = o.depth_samples;
   tc.mask_size = info.mask_width;
   std::tie(tc.lambda_proj, tc.lambda_vol) = o.lambdas();
@@ -116,6 +150,21 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   tc.adam.weight_decay = o.weight_decay;
   tc.decay = o.decoupled_decay ? nn::WeightDecay::Decoupled : nn::WeightDecay::L2;
   tc.project_masks = o.silhouettes == "projected";  // the original's targets
+  // The exchange's time, apart from the wait for the slowest rank (a barrier first).
+  double wait_seconds = 0, exchange_seconds = 0;
+  std::uint64_t exchanges = 0, exchange_bytes = 0;
+  if (world.parallel())  // the mean over the ranks of each gradient and loss value
+    tc.exchange = [&](std::span<float> values) {
+      const auto t0 = Clock::now();
+      world.barrier();
+      const auto t1 = Clock::now();
+      world.sum(values);
+      for (float& v : values) v /= static_cast<float>(ranks);
+      wait_seconds += std::chrono::duration<double>(t1 - t0).count();
+      exchange_seconds += std::chrono::duration<double>(Clock::now() - t1).count();
+      ++exchanges;
+      exchange_bytes = values.size_bytes();
+    };
   nn::TrainStep step(ctx, model, tc);
   if (resume) {
     try {
@@ -139,15 +188,18 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   rt::Graph forward(ctx);
   model.record_forward(forward);
 
+  // Rank 0 keeps the log; the others need only its time so far, for the time limit.
   const fs::path log_path = run_dir / "log.jsonl";
   std::vector<LogLine> log = resume ? read_log(log_path, start_step) : std::vector<LogLine>{};
-  rewrite_log(log_path, log);  // the log as of the checkpoint: lines written after it are replayed anew
+  if (root) rewrite_log(log_path, log);  // the log as of the checkpoint: lines after it are replayed anew
 
   data::Rng rng(rng_state);
   // The generator's state before the next batch was drawn: what a resumed run starts from.
   std::uint64_t rng_at_next = rng.state();
   fs::path last_checkpoint = resume ? resumed_from : fs::path{};
   auto save = [&](std::uint64_t at) {
+    check_replicas(ctx, world, model, at);
+    if (!root) return;
     ckpt::Checkpoint c = save_model(ctx, model, true);
     c.metadata["ptn.train_options"] = o.to_json().dump();
     c.tensors["train.step"] = ckpt::TensorData::from_u64(std::vector<std::uint64_t>{at}, {1});
@@ -162,7 +214,16 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
       "training %s: PTN f_dim %u, %llu parameters, batch %u x %zu views, loss %s (%g/%g), %s silhouettes, on %s\n",
       run_dir.string().c_str(), o.f_dim, static_cast<unsigned long long>(model.parameters().count()), o.batch,
       tc.views.size(), o.loss.c_str(), tc.lambda_proj, tc.lambda_vol, o.silhouettes.c_str(), ctx.info().name.c_str());
-  Progress progress("train", o.steps - start_step, "steps");
+  if (world.parallel()) {
+    std::printf("data parallel over %d ranks, %u objects each per step\n", world.size(), local_batch);
+    if (root && world.stop_grace_seconds() < 10)
+      std::fprintf(stderr,
+                   "warning: mpirun kills the ranks %g s after SIGINT or SIGTERM, likely too soon to finish the step "
+                   "and write its checkpoint; start it with --mca odls_base_sigkill_timeout 30 "
+                   "(docs/distributed.md)\n",
+                   world.stop_grace_seconds());
+  }
+  Progress progress("train", o.steps - start_step, "steps", root ? stderr : nullptr);
   const auto t0 = Clock::now();
   const double seconds_before = log.empty() ? 0.0 : log.back().seconds;
   if (o.minutes > 0) progress.set_time_limit(o.minutes * 60 - seconds_before);
@@ -180,7 +241,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
     return t % o.checkpoint_every == 0 || t >= o.steps || (val_set && o.eval_every && t % o.eval_every == 0);
   };
   const auto draw_batch = [&] {
-    return HostBatch{draw_samples(rng, static_cast<std::uint32_t>(train_set.size()), tc.views, o.batch), {}, {}, {}};
+    // The whole batch, drawn alike on every rank, of which this rank takes its share.
+    std::vector<Sample> all = draw_samples(rng, static_cast<std::uint32_t>(train_set.size()), tc.views, o.batch);
+    const auto mine = all.begin() + static_cast<std::ptrdiff_t>(world.rank() * local_batch);
+    return HostBatch{{mine, mine + local_batch}, {}, {}, {}};
   };
   HostBatch next = draw_batch();
   fill_batch(train_set, next, step);
@@ -202,7 +266,8 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   bool stopping = false;  // a signal or the time limit: finish what is in flight, then save
   while (s < o.steps) {
     if (in_flight.empty()) submit_next();
-    if (in_flight.size() == 1 && !stopping && submitted < o.steps && !drains(submitted)) submit_next();
+    if (in_flight.size() == 1 && step.pipelined() && !stopping && submitted < o.steps && !drains(submitted))
+      submit_next();
     const nn::StepLosses losses = step.collect();
     s = in_flight.front().step;
     rng_at_next = in_flight.front().rng_after;
@@ -213,16 +278,17 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
       const std::string kept = last_checkpoint.empty()
                                    ? std::string("no checkpoint was written yet")
                                    : "the last checkpoint, " + last_checkpoint.string() + ", is kept";
-      std::fprintf(stderr, "error: %s at step %llu; stopping: %s\n", what.c_str(), static_cast<unsigned long long>(s),
-                   kept.c_str());
+      if (root)  // every rank sees the same losses and weights, and stops here
+        std::fprintf(stderr, "error: %s at step %llu; stopping: %s\n", what.c_str(), static_cast<unsigned long long>(s),
+                     kept.c_str());
       if (filling.valid()) filling.get();
       return 1;
     }
     smoothed = std::isnan(smoothed) ? losses.total() : 0.95 * smoothed + 0.05 * losses.total();
     LogLine line{s, losses.total(), losses.projection, losses.volume, NAN, elapsed()};
-    if (val_set && o.eval_every && s % o.eval_every == 0)
-      line.val_iou = evaluate(ctx, model, forward, *val_set, o.eval_objects);
-    if (s % o.log_every == 0 || !std::isnan(line.val_iou) || s == o.steps) {
+    const bool evaluated = val_set && o.eval_every && s % o.eval_every == 0;
+    if (evaluated) line.val_iou = evaluate(ctx, world, model, forward, *val_set, o.eval_objects);
+    if (root && (s % o.log_every == 0 || evaluated || s == o.steps)) {
       log.push_back(line);
       append_log(log_path, line);
     }
@@ -232,8 +298,10 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
         std::isnan(line.val_iou) ? "" : (", val IoU " + std::to_string(line.val_iou).substr(0, 5)).c_str(),
         o.minutes > 0 ? (", time limit in " + Progress::format_duration(o.minutes * 60 - elapsed())).c_str() : "");
     progress.update(s - start_step, extra);
-    const bool out_of_time = o.minutes > 0 && elapsed() >= o.minutes * 60;
-    const bool signalled = stop_requested();
+    // Every rank stops at the same step: a signal to any of them, or rank 0's clock.
+    double stop[2] = {stop_requested() ? 1.0 : 0.0, root && o.minutes > 0 && elapsed() >= o.minutes * 60 ? 1.0 : 0.0};
+    world.sum(stop);
+    const bool signalled = stop[0] > 0, out_of_time = stop[1] > 0;
     stopping = stopping || signalled || out_of_time;
     if (stopping && !in_flight.empty()) continue;  // the step in flight finishes first and is saved
     if (s % o.checkpoint_every == 0 || s == o.steps || stopping) save(s);
@@ -253,6 +321,12 @@ int train(rt::Context& ctx, TrainOptions o, const fs::path& run_dir, bool resume
   progress.finish("loss " + std::to_string(smoothed));
   std::printf("run %s: %llu steps, checkpoints and log.jsonl, loss curve loss.png\n", run_dir.string().c_str(),
               static_cast<unsigned long long>(s));
+  if (exchanges > 0)
+    std::printf(
+        "gradient exchange: %.2f MB a step; a step's average over %llu: %.1f ms summing, %.1f ms waiting for the "
+        "slowest rank\n",
+        exchange_bytes / 1e6, static_cast<unsigned long long>(exchanges),
+        1e3 * exchange_seconds / static_cast<double>(exchanges), 1e3 * wait_seconds / static_cast<double>(exchanges));
   return status;
 }
 
