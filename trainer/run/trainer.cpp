@@ -188,9 +188,9 @@ int train(rt::Context& ctx, const dist::World& world, TrainOptions o, const fs::
   rt::Graph forward(ctx);
   model.record_forward(forward);
 
-  // Rank 0 keeps the log; the others need only its time so far, for the time limit.
+  // Rank 0 keeps the log (and its clock alone decides the time limit).
   const fs::path log_path = run_dir / "log.jsonl";
-  std::vector<LogLine> log = resume ? read_log(log_path, start_step) : std::vector<LogLine>{};
+  std::vector<LogLine> log = resume && root ? read_log(log_path, start_step) : std::vector<LogLine>{};
   if (root) rewrite_log(log_path, log);  // the log as of the checkpoint: lines after it are replayed anew
 
   data::Rng rng(rng_state);
