@@ -4,6 +4,7 @@
 
 #include "nn/launch.h"
 #include "nn/reduce_sum.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 #include "shaders/losses.h"
@@ -23,27 +24,41 @@ void check_grad(const char* op, const TensorView& pred, const TensorView& grad) 
     throw rt::Error(std::string(op) + ": grad overlaps pred");
 }
 
-// The loss kernel, then reduce_sum of its per-element terms into `loss`.
+// The loss kernel, then reduce_sum of its terms into `loss`: the CPU build (one term for 8 to
+// 64 elements) where the planes are whole chunks of 8 and the views suit it, else the storage
+// build (one term an element).
 void launch(rt::Graph& graph, const char* op, const LossGrid& g, const TensorView& pred, const TensorView& target,
             rt::BufferView views, bool gather, const TensorView& grad, rt::BufferView loss, const LossOptions& o) {
   check_floats(op, "loss", loss, 1);
   if (pred.numel() > UINT32_MAX || target.numel() > UINT32_MAX)
     throw rt::Error(std::string(op) + ": tensors of more than 2^32-1 elements are not supported");
   rt::Context& context = graph.context();
+  const bool cpu = g.plane % 8 == 0 && stream_cpu_takes(context, {pred.view, target.view, grad.view});
+  // Chunks of 8 elements an invocation (CPU build): up to 8, while a plane keeps a workgroup's
+  // 64 invocations busy.
+  std::uint32_t chunks = 8;
+  while (chunks > 1 && (g.plane % (8 * chunks) != 0 || g.plane / (8 * chunks) < 64)) chunks /= 2;
   rt::KernelSpec spec = elementwise_spec(context);
   spec.constants = {{3, gather ? 1u : 0u}, {4, o.accumulate ? 1u : 0u}};
-  const rt::Kernel& k = context.kernel(shaders::losses, spec);
+  if (cpu) spec.constants.push_back({5, chunks});
+  const rt::Kernel& k = context.kernel(cpu ? shaders::losses_cpu : shaders::losses, spec);
   const auto n = static_cast<std::uint32_t>(pred.numel());
+  const std::uint32_t terms_count = cpu ? n / (8 * chunks) : n;
   const double bk = double(g.batch) * g.predictions;
   const shader::LossesPush push{g.plane, g.predictions, g.stored, static_cast<float>(o.weight / bk),
                                 static_cast<float>(o.weight / (2 * bk))};
-  const rt::BufferView terms = graph.scratch(n * sizeof(float), std::string(op) + " terms");
-  graph.dispatch(k, k.groups_for({g.plane, g.predictions, g.batch}),
-                 {rt::in(pred.view), rt::in(target.view), rt::in(views),
-                  o.accumulate ? rt::inout(grad.view) : rt::out(grad.view), rt::out(terms)},
-                 push, {5.0 * n, (o.accumulate ? 20.0 : 16.0) * n}, op);
-  const rt::BufferView scratch = graph.scratch(reduce_sum_scratch_bytes(context, n), std::string(op) + " sum");
-  reduce_sum(graph, terms, n, scratch, loss);
+  const rt::BufferView terms = graph.scratch(terms_count * sizeof(float), std::string(op) + " terms");
+  std::vector<rt::Arg> args{rt::in(pred.view), rt::in(target.view), rt::in(views),
+                            o.accumulate ? rt::inout(grad.view) : rt::out(grad.view), rt::out(terms)};
+  if (cpu) {
+    args[3] = rt::out(grad.view);
+    args.push_back(rt::in(grad.view));  // grad_in, read with accumulate: the same floats
+  }
+  graph.dispatch(k, k.groups_for({cpu ? g.plane / (8 * chunks) : g.plane, g.predictions, g.batch}), std::move(args),
+                 push, {5.0 * n, (o.accumulate ? 16.0 : 12.0) * n + 4.0 * terms_count}, op);
+  const rt::BufferView scratch =
+      graph.scratch(reduce_sum_scratch_bytes(context, terms_count), std::string(op) + " sum");
+  reduce_sum(graph, terms, terms_count, scratch, loss);
 }
 
 }  // namespace

@@ -22,6 +22,16 @@ std::uint64_t chunk_floats(std::uint64_t bytes, std::uint64_t align) { return by
 
 }  // namespace
 
+bool stream_cpu_takes(const rt::Context& context, const std::vector<rt::BufferView>& views) {
+  const rt::Limits& l = context.limits();
+  if (context.info().type != "CPU" || !context.info().shader_int64) return false;
+  for (const rt::BufferView& v : views)
+    if (v.offset % cpu_alignment(l) != 0 || v.size / 16 > l.max_texel_buffer_elements ||
+        v.size > l.max_storage_buffer_range)
+      return false;
+  return true;
+}
+
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
                                           std::uint64_t count, std::uint32_t workgroup) {
   const rt::Limits& l = context.limits();

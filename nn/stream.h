@@ -35,6 +35,11 @@ struct StreamLaunch {
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
                                           std::uint64_t count, std::uint32_t workgroup);
 
+// Whether the CPU build of a kernel written with stream.glsl can take these views whole, in
+// one launch: a CPU device with 64-bit integers, every view aligned for the build and within
+// its texel-buffer and storage ranges (for kernels that index their views themselves).
+bool stream_cpu_takes(const rt::Context& context, const std::vector<rt::BufferView>& views);
+
 // Adds one dispatch per launch. `per_float` is the work of one float, for the profile.
 template <class Push>
 void stream(rt::Graph& graph, const rt::ShaderCode& storage, const rt::ShaderCode& cpu, rt::KernelSpec spec,

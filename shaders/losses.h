@@ -2,7 +2,8 @@
 // projection k and element p of a plane,
 //   d = pred[b, k, p] - target[b, t, p]   (t = views[k] when gathering, else t = k)
 //   grad[b, k, p] = grad_scale * d        (or += with kAccumulate)
-//   term[b, k, p] = loss_scale * d * d    (summed by reduce_sum into the loss)
+//   term[b, k, p] = loss_scale * d * d    (summed by reduce_sum into the loss; the CPU
+//                                          build writes one term per 8 elements, their sum)
 #ifndef PTN_LOSSES_H
 #define PTN_LOSSES_H
 #include "push_types.h"

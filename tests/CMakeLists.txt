@@ -115,7 +115,10 @@ add_test(NAME kill_resume_pretrain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_resu
   $<TARGET_FILE:ptn-data> $<TARGET_FILE:ptn-pretrain> $<TARGET_FILE:ptn_check_run>)
 set_tests_properties(kill_resume_pretrain PROPERTIES TIMEOUT 400 COST 90)
 
-# Data parallelism on 2 ranks of this machine (docs/distributed.md).
+# Data parallelism on 2 ranks of this machine (docs/distributed.md); the programs that run
+# as one process refuse to be several.
+add_test(NAME error_pretrain_ranks COMMAND ${expect} "ptn-pretrain runs as one process, not as one of 2 ranks"
+  env OMPI_COMM_WORLD_SIZE=2 $<TARGET_FILE:ptn-pretrain> --data /nonexistent --out ${CMAKE_CURRENT_BINARY_DIR}/never-run)
 find_program(MPIRUN mpirun)
 if(PTN_MPI AND MPIRUN)
   add_test(NAME mpi_train COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train.sh $<TARGET_FILE:ptn-data>

@@ -12,7 +12,7 @@ target_link_libraries(ptn_app PRIVATE ptn_warnings)
 
 # ptn-data: datasets from ShapeNetCore, mesh folders or procedural shapes.
 add_executable(ptn-data ptn_data.cpp)
-target_link_libraries(ptn-data PRIVATE ptn_data ptn_app CLI11::CLI11 ptn_warnings)
+target_link_libraries(ptn-data PRIVATE ptn_data ptn_dist ptn_app CLI11::CLI11 ptn_warnings)
 
 # Trainer building blocks (CPU only): checkpoints, exports and plots.
 add_subdirectory(checkpoint)

@@ -17,6 +17,7 @@
 #include "trainer/data/pipeline/preview.h"
 #include "trainer/data/render/image_io.h"
 #include "trainer/data/synth/synth.h"
+#include "trainer/dist/world.h"
 #include "trainer/progress.h"
 
 namespace fs = std::filesystem;
@@ -273,6 +274,7 @@ int run_preview(const fs::path& dataset, const fs::path& out, std::uint32_t obje
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (!ptn::dist::alone("ptn-data")) return 1;
   CLI::App app{"ptn-data: makes PTN training sets (images, silhouettes, voxels) from meshes"};
   app.require_subcommand(1);
 

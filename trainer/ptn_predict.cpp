@@ -13,6 +13,7 @@
 #include "trainer/data/error.h"
 #include "trainer/data/mesh/mesh_io.h"
 #include "trainer/data/render/image_io.h"
+#include "trainer/dist/world.h"
 #include "trainer/export/binvox.h"
 #include "trainer/export/marching.h"
 #include "trainer/export/npy.h"
@@ -90,6 +91,7 @@ int run_predict(const PredictOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (!ptn::dist::alone("ptn-predict")) return 1;
   CLI::App app("ptn-predict: the 32^3 volume a trained PTN model predicts for one image");
   PredictOptions o;
   app.add_option("--checkpoint", o.checkpoint, "model checkpoint (.safetensors)")->required();

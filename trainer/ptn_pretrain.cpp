@@ -5,9 +5,11 @@
 
 #include "runtime/context.h"
 #include "trainer/cli.h"
+#include "trainer/dist/world.h"
 #include "trainer/pretrain/pretrainer.h"
 
 int main(int argc, char** argv) {
+  if (!ptn::dist::alone("ptn-pretrain")) return 1;
   ptn::pretrain::PretrainOptions o;
   std::filesystem::path out, resume;
   std::string preset, device;

@@ -7,7 +7,7 @@
 # Usage: scripts/experiments/multiclass.sh [tiny|small|paper]
 #   small: 100 procedural objects of each category (13 procedural families stand in for
 #   ShapeNet's, docs/data.md), 2500 steps a model at f_dim 16, the encoder trained with the
-#   decoder; 41 minutes on two cores of cpu family 26 while builds shared them
+#   decoder; 28 minutes on two quiet cores of cpu family 26, 41 while builds shared them
 #   (docs/results.md).
 #   paper: 1000 objects a category (or ShapeNet's with PTN_SHAPENET=ROOT), f_dim 64, 300000
 #   steps after pre-training the encoder: for a GPU.

@@ -3,6 +3,7 @@
 // accumulation, determinism, and shape errors.
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include "nn/losses.h"
 #include "tests/vk_test.h"
@@ -86,21 +87,25 @@ TEST_F(LossesTest, VolumeLossMatchesTheReference) {
   }
 }
 
-// PTN-Comb: the volume's gradient gets the volume loss's on top of what is there.
+// PTN-Comb: the volume's gradient gets the volume loss's on top of what is there, in the
+// storage build (a plane of 210) and, on CPU devices, the CPU build (512).
 TEST_F(LossesTest, AccumulateAddsToTheGradient) {
-  const nn::Shape s{2, 1, 5, 6, 7};
-  const auto p = random_floats(nn::numel(s), 5, 0.0f, 1.0f), v = mask_values(nn::numel(s), 6);
-  const auto before = random_floats(nn::numel(s), 7, -0.01f, 0.01f);
-  nn::Tensor pt = upload(s, p, "pred"), vt = upload(s, v, "target"), gt = upload(s, before, "grad");
-  rt::Buffer loss = ctx().buffer(4, rt::MemoryKind::Device, "loss");
-  rt::Graph g(ctx());
-  nn::volume_loss(g, pt, vt, gt, loss, {.weight = 1.0f, .accumulate = true});
-  g.run();
-  std::vector<double> grad(p.size());
-  nn::volume_loss_reference(to_double(p), s[0], v, 1.0, grad);
-  const auto got = ctx().download<float>(gt.buffer());
-  // Three fp32 roundings (difference, scale, sum) of values below 0.51: within 1.2e-7 absolute.
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], before[i] + grad[i], 1.2e-7) << i;
+  for (const nn::Shape& s : {nn::Shape{2, 1, 5, 6, 7}, nn::Shape{2, 1, 8, 8, 8}}) {
+    SCOPED_TRACE(nn::to_string(s));
+    const auto p = random_floats(nn::numel(s), 5, 0.0f, 1.0f), v = mask_values(nn::numel(s), 6);
+    const auto before = random_floats(nn::numel(s), 7, -0.01f, 0.01f);
+    nn::Tensor pt = upload(s, p, "pred"), vt = upload(s, v, "target"), gt = upload(s, before, "grad");
+    rt::Buffer loss = ctx().buffer(4, rt::MemoryKind::Device, "loss");
+    rt::Graph g(ctx());
+    nn::volume_loss(g, pt, vt, gt, loss, {.weight = 1.0f, .accumulate = true});
+    g.run();
+    std::vector<double> grad(p.size());
+    const double want = nn::volume_loss_reference(to_double(p), s[0], v, 1.0, grad);
+    EXPECT_NEAR(loss_of(ctx(), loss), want, 1e-5 * want);
+    const auto got = ctx().download<float>(gt.buffer());
+    // Three fp32 roundings (difference, scale, sum) of values below 0.51: within 1.2e-7 absolute.
+    for (std::size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], before[i] + grad[i], 1.2e-7) << i;
+  }
 }
 
 // Central differences of the double reference, step 1e-3: the loss is quadratic, so
@@ -156,14 +161,16 @@ TEST_F(LossesTest, DeviceGradientsMatchFiniteDifferencesOfTheDeviceLoss) {
 }
 
 TEST_F(LossesTest, ViewIndexBeyondTheStoredViewsGivesNaN) {
-  const nn::Shape ps{1, 2, 3, 3}, ms{1, 4, 3, 3};
-  nn::Tensor pt = upload(ps, std::vector<float>(18, 0.5f), "pred"), gt(ctx(), ps, "grad");
-  nn::Tensor mt = upload(ms, std::vector<float>(36, 1.0f), "masks");
-  rt::Buffer views = upload_views({1, 4}), loss = ctx().buffer(4, rt::MemoryKind::Device, "loss");
-  rt::Graph g(ctx());
-  nn::projection_loss(g, pt, mt, views, gt, loss);
-  g.run();
-  EXPECT_TRUE(std::isnan(loss_of(ctx(), loss)));
+  for (const std::uint32_t side : {3u, 8u}) {  // the storage build, and the CPU build on CPUs
+    const nn::Shape ps{1, 2, side, side}, ms{1, 4, side, side};
+    nn::Tensor pt = upload(ps, std::vector<float>(nn::numel(ps), 0.5f), "pred"), gt(ctx(), ps, "grad");
+    nn::Tensor mt = upload(ms, std::vector<float>(nn::numel(ms), 1.0f), "masks");
+    rt::Buffer views = upload_views({1, 4}), loss = ctx().buffer(4, rt::MemoryKind::Device, "loss");
+    rt::Graph g(ctx());
+    nn::projection_loss(g, pt, mt, views, gt, loss);
+    g.run();
+    EXPECT_TRUE(std::isnan(loss_of(ctx(), loss))) << side;
+  }
 }
 
 TEST_F(LossesTest, RepeatedReplaysAreBitIdentical) {
@@ -184,6 +191,49 @@ TEST_F(LossesTest, RepeatedReplaysAreBitIdentical) {
     ASSERT_EQ(std::memcmp(&first, &again, 4), 0) << "replay " << r;
     ASSERT_EQ(ctx().download<float>(gt.buffer()), grad) << "replay " << r;
   }
+}
+
+// The CPU build (lavapipe's default at these shapes) and the storage build (forced by a
+// texel-buffer limit of 1) compute the same gradient bit for bit, accumulating or not; their
+// losses are sums in different orders, both within 1e-5 of the reference.
+TEST_F(LossesTest, BothBuildsGiveTheSameGradient) {
+  rt::Context storage_only(lowered("texel_buffer_elements=1"));
+  const nn::Shape ps{2, 3, 16, 16}, ms{2, 5, 16, 16}, vs{2, 1, 16, 16, 16};
+  const std::vector<std::uint32_t> views{4, 0, 2};
+  const auto p = random_floats(nn::numel(ps), 21, 0.0f, 1.0f), m = mask_values(nn::numel(ms), 22);
+  const auto vp = random_floats(nn::numel(vs), 23, 0.0f, 1.0f), vt = mask_values(nn::numel(vs), 24);
+  const auto before = random_floats(nn::numel(vs), 25, -0.01f, 0.01f);
+  auto run = [&](rt::Context& c) {
+    auto put = [&](const nn::Shape& s, const std::vector<float>& x, const char* name) {
+      nn::Tensor t(c, s, name);
+      c.upload(t.buffer(), x);
+      return t;
+    };
+    nn::Tensor pt = put(ps, p, "pred"), mt = put(ms, m, "masks"), gt(c, ps, "grad");
+    nn::Tensor vpt = put(vs, vp, "volume"), vtt = put(vs, vt, "target"), vg = put(vs, before, "volume grad");
+    rt::Buffer vb = c.buffer(views.size() * 4, rt::MemoryKind::Device, "views");
+    c.upload(vb, views);
+    rt::Buffer loss = c.buffer(256 + 4, rt::MemoryKind::Device, "losses");  // 256 apart: any alignment
+    rt::Graph g(c);
+    nn::projection_loss(g, pt, mt, vb, gt, loss.view(0, 4), {.weight = 1.5f});
+    nn::volume_loss(g, vpt, vtt, vg, loss.view(256, 4), {.weight = 0.5f, .accumulate = true});
+    g.run();
+    const std::vector<float> l = c.download<float>(loss);
+    return std::make_tuple(c.download<float>(gt.buffer()), c.download<float>(vg.buffer()),
+                           std::vector<float>{l[0], l[64]});
+  };
+  const auto [g1, v1, l1] = run(ctx());
+  const auto [g2, v2, l2] = run(storage_only);
+  EXPECT_EQ(g1, g2) << "the projection loss's gradient differs between the builds";
+  EXPECT_EQ(v1, v2) << "the volume loss's accumulated gradient differs between the builds";
+  std::vector<double> grad(p.size()), vgrad(vp.size());
+  const double want_p = nn::projection_loss_reference(to_double(p), ps, m, ms, views, 1.5, grad);
+  const double want_v = nn::volume_loss_reference(to_double(vp), 2, vt, 0.5, vgrad);
+  for (const auto& l : {l1, l2}) {
+    EXPECT_NEAR(l[0], want_p, 1e-5 * want_p);
+    EXPECT_NEAR(l[1], want_v, 1e-5 * want_v);
+  }
+  expect_clean(storage_only);
 }
 
 TEST_F(LossesTest, WrongShapesAreRejected) {

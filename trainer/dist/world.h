@@ -64,4 +64,9 @@ int run_ranked(const World& world, const std::function<int()>& body);
 // environment; 1 when started alone.
 int launcher_ranks();
 
+// For the programs that run as one process (ptn-data, ptn-pretrain, ptn-predict): false,
+// after one error line naming `program`, when a launcher started several, which would all
+// write the same files.
+bool alone(const char* program);
+
 }  // namespace ptn::dist

@@ -15,6 +15,13 @@ int launcher_ranks() {
   return 1;
 }
 
+bool alone(const char* program) {
+  const int n = launcher_ranks();
+  if (n > 1)
+    std::fprintf(stderr, "error: %s runs as one process, not as one of %d ranks (docs/distributed.md)\n", program, n);
+  return n <= 1;
+}
+
 int run_ranked(const World& world, const std::function<int()>& body) {
   try {
     return body();
