@@ -17,9 +17,13 @@ def read_ptnd(path):
     """images [n, K, H, W, 3], masks [n, K, Hm, Wm], volumes [n, N, N, N], each object's index
     into category_names, the K (azimuth, elevation) views and the camera of the file at `path`."""
     buf = np.memmap(path, dtype=np.uint8, mode="r")
-    (magic, version, _, count, index_offset, _, W, H, C, Wm, Hm, N, K, category_count,
-     focal, distance, near, far, _, _) = struct.unpack_from("<8sIIQQQ8I4dII", buf, 0)
-    assert magic == b"PTND\r\n\x1a\n" and version == 1, path
+    header = "<8sIIQQQ8I4dII"
+    if buf.size < struct.calcsize(header) or bytes(buf[:8]) != b"PTND\r\n\x1a\n":
+        raise ValueError(f"{path}: not a PTN dataset file (.ptnd, docs/dataset.md)")
+    (_, version, _, count, index_offset, _, W, H, C, Wm, Hm, N, K, category_count,
+     focal, distance, near, far, _, _) = struct.unpack_from(header, buf, 0)
+    if version != 1:
+        raise ValueError(f"{path}: .ptnd version {version}; this reads version 1")
     index = np.frombuffer(buf, count=count, offset=index_offset, dtype=np.dtype([
         ("offset", "<u8"), ("size", "<u8"), ("category", "<u4"), ("crc", "<u4"),
         ("id_len", "<u4"), ("source_len", "<u4")]))

@@ -175,6 +175,12 @@ for path, words in [(f"{d}/short.safetensors", "runs past the end of the 1000-by
     except ptn_torch.CheckpointError as e:
         if words not in str(e):
             fail(f"unexpected error for {path}: {e}")
+try:  # and a file that is no dataset, to read_ptnd
+    ptn_torch.read_ptnd(f"{d}/short.safetensors")
+    fail("read_ptnd took a checkpoint")
+except ValueError as e:
+    if "not a PTN dataset file" not in str(e):
+        fail(f"unexpected error from read_ptnd: {e}")
 safetensors.write(f"{d}/nometa.safetensors", dict(tensors))
 try:
     ptn_torch.load_checkpoint(f"{d}/nometa.safetensors")
