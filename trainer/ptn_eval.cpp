@@ -145,9 +145,9 @@ int run_eval(const EvalOptions& o, const dist::World& world) {
   const std::vector<float> mean = infer::mean_shape(train);
   std::vector<std::uint32_t> nn_views;
   try {
-    nn_views = run::view_subset(o.nn_views, train.info().views);
+    nn_views = run::view_subset(o.nn_views, train.info().views, "--nn-views");
   } catch (const std::invalid_argument& e) {
-    throw InferError(std::string("--nn-views: ") + e.what());
+    throw InferError(e.what());
   }
   const std::vector<run::Sample> candidates = infer::training_subsample(train, o.nn_samples, nn_views);
   std::vector<float> candidate_images = infer::sample_images(train, candidates);
@@ -210,19 +210,14 @@ int run_eval(const EvalOptions& o, const dist::World& world) {
     std::snprintf(extra, sizeof extra, "%s IoU %.4f", names[0].c_str(), model_sum / (mine.size() / M));
     progress.update(std::min(inputs.size(), (c + 1) * o.batch), extra);
   }
-  const std::vector<double> all = world.gather(mine);
+  const std::vector<double> rows = world.gather_in_turn(
+      mine, chunks, [&](std::size_t c) { return M * std::min<std::size_t>(o.batch, inputs.size() - c * o.batch); });
   infer::check_validation(context);
   if (!world.root()) return 0;
-  std::vector<std::size_t> start(N + 1, 0);  // where each rank's rows begin in `all`
-  for (std::size_t c = 0; c < chunks; ++c)
-    start[c % N + 1] += std::min<std::size_t>(o.batch, inputs.size() - c * o.batch);
-  for (std::size_t r = 1; r <= N; ++r) start[r] += start[r - 1];
-  for (std::size_t c = 0; c < chunks; ++c)
-    for (std::size_t i = c * o.batch; i < std::min<std::size_t>(inputs.size(), (c + 1) * o.batch); ++i) {
-      const double* row = &all[(start[c % N] + (c / N) * o.batch + i - c * o.batch) * M];
-      const std::uint32_t view = inputs[i].view, category = test.record(inputs[i].record).category;
-      for (std::size_t m = 0; m < M; ++m) tally.add(m, view, category, row[m]);
-    }
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    const std::uint32_t view = inputs[i].view, category = test.record(inputs[i].record).category;
+    for (std::size_t m = 0; m < M; ++m) tally.add(m, view, category, rows[i * M + m]);
+  }
   progress.finish();
 
   std::printf("%s split of %s: %zu objects x %u views = %zu inputs, IoU at 0.5\n", o.split.c_str(),
@@ -290,7 +285,7 @@ int main(int argc, char** argv) {
   app.add_flag("--validation", o.context.validation, "enable the validation layer with synchronization checks");
   if (const auto status = ptn::parse_command_line(app, argc, argv)) return *status;
   return ptn::dist::run_ranked(*world, [&] {
-    o.context.spread = world->parallel() ? world->local_rank() : -1;  // one device per rank on a machine
+    o.context.spread = world->device_spread();
     return run_eval(o, *world);
   });
 }

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     if (!cl.resume.empty() && cl.steps->count() == 0) o.steps = 0;  // a resume keeps the run's own --steps
     ptn::rt::ContextOptions co;
     co.device = cl.device;
-    co.spread = world->parallel() ? world->local_rank() : -1;  // one device per rank on a machine
+    co.spread = world->device_spread();
     co.validation = cl.validation;
     ptn::rt::Context ctx(co);
     return ptn::run::train(ctx, *world, o, cl.resume.empty() ? cl.out : cl.resume, !cl.resume.empty());

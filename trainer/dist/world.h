@@ -40,6 +40,14 @@ class World {
   // Every rank's `values`, concatenated in rank order, on rank 0 (empty elsewhere); the
   // counts may differ between ranks.
   std::vector<double> gather(std::span<const double> values) const;
+  // The values of chunks dealt out in turn (chunk c computed on rank c mod N, each rank's
+  // concatenated in chunk order), on rank 0 in chunk order (empty elsewhere); chunk c holds
+  // size(c) values.
+  std::vector<double> gather_in_turn(std::span<const double> values, std::size_t chunks,
+                                     const std::function<std::size_t(std::size_t)>& size) const;
+  // The device index spread over a machine's devices (rt::ContextOptions::spread): this
+  // rank's local rank, or -1 (the best device) alone.
+  int device_spread() const { return parallel() ? local_rank_ : -1; }
   // Waits until every rank arrives.
   void barrier() const;
   // Ends the whole job from any rank: prints "error: rank R of N: what" and stops every rank

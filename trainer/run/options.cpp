@@ -44,12 +44,14 @@ std::pair<float, float> TrainOptions::lambdas() const {
   return {p, v};
 }
 
-std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored) {
+std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored,
+                                       const std::string& option) {
   const double step = stored.size() > 1 ? stored[1].azimuth - stored[0].azimuth : 15.0;
-  return view_subset(views, static_cast<std::uint32_t>(stored.size()), step);
+  return view_subset(views, static_cast<std::uint32_t>(stored.size()), step, option);
 }
 
-std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step) {
+std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step,
+                                       const std::string& option) {
   std::vector<std::uint32_t> v;
   const auto every = [&](double degrees) { return std::max<std::uint32_t>(1, std::lround(degrees / azimuth_step)); };
   if (views == "all") {
@@ -70,14 +72,14 @@ std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t s
         used = 0;
       }
       if (used != item.size() || item.empty())
-        throw std::invalid_argument("--views: '" + item + "' is not a view index");
+        throw std::invalid_argument(option + ": '" + item + "' is not a view index");
       if (k >= stored)
-        throw std::invalid_argument("--views: view " + item + " is not among the " + std::to_string(stored) +
+        throw std::invalid_argument(option + ": view " + item + " is not among the " + std::to_string(stored) +
                                     " views of the dataset");
       v.push_back(static_cast<std::uint32_t>(k));
     }
   }
-  if (v.empty()) throw std::invalid_argument("--views: no views selected");
+  if (v.empty()) throw std::invalid_argument(option + ": no views selected");
   return v;
 }
 

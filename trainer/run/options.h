@@ -44,9 +44,12 @@ struct TrainOptions {
 
 // The view indices among `stored` views that `views` names (all, narrow, sparse or a list);
 // throws std::invalid_argument for a bad list.
-std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step);
+// `option` names the setting in the errors.
+std::vector<std::uint32_t> view_subset(const std::string& views, std::uint32_t stored, double azimuth_step,
+                                       const std::string& option = "--views");
 // The same among a dataset's stored views, whose azimuth step is that of its first two.
-std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored);
+std::vector<std::uint32_t> view_subset(const std::string& views, const std::vector<nn::View>& stored,
+                                       const std::string& option = "--views");
 
 // Applies a named preset: "paper" (f_dim 64, batch 6, 24 views, the original's recipe)
 // or "small" (f_dim 16, batch 6, 24 views, He initialisation, output bias -3, lr 1e-3,

@@ -64,15 +64,11 @@ double evaluate(rt::Context& ctx, const dist::World& world, const nn::PtnModel& 
     nn::iou_reference(pred, truth, B, 0.5f, iou, counts);
     for (std::uint32_t b = 0; b < B && first + b < n; ++b) mine.push_back(iou[b]);
   }
-  const std::vector<double> all = world.gather(mine);  // rank r's batches r, r + N, ...
+  const std::vector<double> ious =
+      world.gather_in_turn(mine, (n + B - 1) / B, [&](std::size_t c) { return std::min<std::size_t>(B, n - c * B); });
   if (!world.root()) return NAN;
-  std::vector<std::size_t> start(N, 0);  // where each rank's IoUs begin in `all`
-  for (std::uint32_t first = 0, i = 0; first < n; first += B, ++i)
-    if (i % N + 1 < N) start[i % N + 1] += std::min(B, n - first);
-  for (std::uint32_t r = 1; r < N; ++r) start[r] += start[r - 1];
   double sum = 0;
-  for (std::uint32_t first = 0, i = 0; first < n; first += B, ++i)
-    for (std::uint32_t b = 0; b < B && first + b < n; ++b) sum += all[start[i % N] + (i / N) * B + b];
+  for (const double v : ious) sum += v;
   return n ? sum / n : NAN;
 }
 
