@@ -236,10 +236,10 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
-    // Per row (b, lc, d, h) and residue of w modulo its stride, a multiple of 8 invocations.
+    // Per row (b, lc, d) and residue of w modulo its stride, a multiple of 8 invocations.
     const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
-    const std::uint64_t invocations = std::uint64_t{piece.batch} * geo.large_c * geo.large[0] * geo.large[1] *
-                                      geo.stride[2] * ((per_residue + 7) / 8 * 8);
+    const std::uint64_t invocations =
+        std::uint64_t{piece.batch} * geo.large_c * geo.large[0] * geo.stride[2] * ((per_residue + 7) / 8 * 8);
     g.dispatch(col2im, col2im.groups_for({invocations, 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 #include "shaders/iou.h"
@@ -29,8 +30,10 @@ void iou(rt::Graph& graph, const TensorView& pred, const TensorView& truth, cons
   rt::KernelSpec spec;
   spec.workgroup = {std::min<std::uint32_t>(256, context.limits().max_workgroup_invocations), 1, 1};
   spec.shared_memory = 2 * sizeof(std::uint32_t);
-  check_loop("iou", context, double(size) / spec.workgroup[0]);
-  const rt::Kernel& k = context.kernel(shaders::iou, spec);
+  // The CPU build reads whole rgba32f texels of each instance.
+  const bool cpu = size % 4 == 0 && stream_cpu_takes(context, {pred.view, truth.view});
+  check_loop("iou", context, double(size) / (cpu ? 4 : 1) / spec.workgroup[0]);
+  const rt::Kernel& k = context.kernel(cpu ? shaders::iou_cpu : shaders::iou, spec);
   graph.dispatch(k, {instances, 1, 1}, {rt::in(pred.view), rt::in(truth.view), rt::out(out.view), rt::out(counts)},
                  shader::IouPush{static_cast<std::uint32_t>(size), threshold},
                  {4.0 * pred.numel(), 8.0 * pred.numel() + 12.0 * instances});

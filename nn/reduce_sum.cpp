@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "shaders/reduce_sum.h"
 
@@ -29,25 +30,20 @@ rt::KernelSpec reduce_spec(const rt::Context& context) {
 // Inputs one workgroup sums.
 std::uint32_t group_span(const rt::KernelSpec& spec) { return spec.workgroup[0] * 4 * kVec4PerInvocation; }
 
-// Sizes of the partial-sum arrays of each pass but the last, which writes `out`.
-std::vector<std::uint32_t> pass_sizes(std::uint32_t count, std::uint32_t span) {
-  std::vector<std::uint32_t> sizes;
-  for (std::uint32_t n = (count + span - 1) / span; n > 1; n = (n + span - 1) / span) sizes.push_back(n);
-  return sizes;
+std::uint32_t groups_for(const rt::KernelSpec& spec, std::uint32_t count) {
+  const std::uint32_t span = group_span(spec);
+  return std::max<std::uint32_t>(1, count / span + (count % span != 0));
 }
 
-std::uint64_t align_floats(std::uint64_t floats, std::uint64_t alignment_bytes) {
-  const std::uint64_t a = std::max<std::uint64_t>(1, alignment_bytes / sizeof(float));
-  return (floats + a - 1) / a * a;
+// Scratch: the count of workgroups done, then one partial sum per workgroup.
+std::uint64_t counter_bytes(const rt::Context& context) {
+  return std::max<std::uint64_t>(sizeof(std::uint32_t), context.limits().min_storage_buffer_offset_alignment);
 }
 
 }  // namespace
 
 std::uint64_t reduce_sum_scratch_bytes(const rt::Context& context, std::uint32_t count) {
-  std::uint64_t floats = 0;
-  for (std::uint32_t n : pass_sizes(count, group_span(reduce_spec(context))))
-    floats += align_floats(n, context.limits().min_storage_buffer_offset_alignment);
-  return std::max<std::uint64_t>(floats, 1) * sizeof(float);
+  return counter_bytes(context) + groups_for(reduce_spec(context), count) * sizeof(float);
 }
 
 void reduce_sum(rt::Graph& graph, rt::BufferView x, std::uint32_t count, rt::BufferView scratch, rt::BufferView out) {
@@ -57,20 +53,20 @@ void reduce_sum(rt::Graph& graph, rt::BufferView x, std::uint32_t count, rt::Buf
   if (scratch.size < reduce_sum_scratch_bytes(context, count))
     throw rt::Error("reduce_sum: scratch of " + std::to_string(scratch.size) + " bytes, " +
                     std::to_string(reduce_sum_scratch_bytes(context, count)) + " needed");
-  const rt::Kernel& k = context.kernel(shaders::reduce_sum, reduce_spec(context));
-  rt::BufferView src = x;
-  std::uint32_t n = count;
-  std::uint64_t offset = scratch.offset;
-  for (std::uint32_t partials : pass_sizes(count, group_span(k.spec()))) {
-    const rt::BufferView dst{scratch.buffer, offset, partials * sizeof(float)};
-    graph.dispatch(k, {partials, 1, 1}, {rt::in(src), rt::out(dst)}, shader::ReduceSumPush{n}, {double(n), 4.0 * n},
-                   "reduce_sum");
-    offset += align_floats(partials, context.limits().min_storage_buffer_offset_alignment) * sizeof(float);
-    src = dst;
-    n = partials;
-  }
-  graph.dispatch(k, {1, 1, 1}, {rt::in(src), rt::out(rt::BufferView{out.buffer, out.offset, sizeof(float)})},
-                 shader::ReduceSumPush{n}, {double(n), 4.0 * n}, "reduce_sum");
+  const rt::KernelSpec spec = reduce_spec(context);
+  const std::uint32_t groups = groups_for(spec, count);
+  const rt::BufferView xs{x.buffer, x.offset, std::uint64_t{count} * sizeof(float)};
+  // The CPU build reads whole rgba32f texels.
+  const bool cpu = count % 4 == 0 && stream_cpu_takes(context, {xs});
+  const rt::Kernel& k = context.kernel(cpu ? shaders::reduce_sum_cpu : shaders::reduce_sum, spec);
+  const rt::BufferView done{scratch.buffer, scratch.offset, sizeof(std::uint32_t)};
+  const rt::BufferView partials{scratch.buffer, scratch.offset + counter_bytes(context), groups * sizeof(float)};
+  // The kernel leaves the count at 0 for its next run.
+  context.upload(done, std::vector<std::uint32_t>{0});
+  graph.dispatch(k, {groups, 1, 1},
+                 {rt::in(xs), rt::out(rt::BufferView{out.buffer, out.offset, sizeof(float)}), rt::inout(partials),
+                  rt::inout(done)},
+                 shader::ReduceSumPush{count, groups}, {double(count), 4.0 * count}, "reduce_sum");
 }
 
 double reduce_sum_reference(std::span<const float> x) {

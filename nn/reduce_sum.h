@@ -1,5 +1,5 @@
-// reduce_sum: out[0] = sum of x[0..count) (reduce_sum.comp, in passes of one
-// partial sum per workgroup until one value is left).
+// reduce_sum: out[0] = sum of x[0..count) (reduce_sum.comp: one dispatch, whose last
+// workgroup to finish adds the others' partial sums).
 #pragma once
 
 #include <cstdint>

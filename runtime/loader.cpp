@@ -1,5 +1,6 @@
 #include "runtime/loader.h"
 
+#include <cstdlib>
 #include <mutex>
 
 #include "runtime/error.h"
@@ -39,10 +40,26 @@ PFN_vkGetInstanceProcAddr open_loader() {
 
 }  // namespace
 
+bool cpu_has_avx512() {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+         __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+#else
+  return false;
+#endif
+}
+
+void prefer_wide_cpu_vectors() {
+#ifndef _WIN32  // cpu_has_avx512() is false there
+  if (cpu_has_avx512()) setenv("LP_NATIVE_VECTOR_WIDTH", "512", /*overwrite=*/0);
+#endif
+}
+
 void load_vulkan() {
   static std::once_flag once;
   static bool ok = false;
   std::call_once(once, [] {
+    prefer_wide_cpu_vectors();
 #ifdef PTN_USE_VOLK_LOADER
     ok = volkInitialize() == VK_SUCCESS;
 #else

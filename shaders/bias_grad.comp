@@ -19,9 +19,23 @@ layout(binding = 1) buffer Db { float db[]; };
 layout(constant_id = 3) const uint kSlots = 64;  // invocations per channel, a power of two
 shared float partial[kSlots];
 
-float element(uint c, uint i) {
+// Element i = b * S + s of channel c, walked by steps of `step`: the offset of dy[b][c][s]
+// is carried from one to the next instead of divided out (lavapipe divides once per lane).
+struct Cursor {
+  uint s, at;
+};
+Cursor cursor(uint c, uint i) {
+  const uint S = conv_small_size(), b = conv_div(i, S), s = i - b * S;
+  return Cursor(s, (b * pc.p.small_c + c) * S + s);
+}
+void advance(inout Cursor q, uint step) {
   const uint S = conv_small_size();
-  return dy[((i / S) * pc.p.small_c + c) * S + i % S];
+  q.s += step;
+  q.at += step;
+  while (q.s >= S) {
+    q.s -= S;
+    q.at += (pc.p.small_c - 1) * S;
+  }
 }
 
 void store(uint c, float sum) { db[c] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? db[c] + sum : sum; }
@@ -32,13 +46,15 @@ void main() {
     const uint c = PTN_GLOBAL_ID.x;
     if (c >= pc.p.small_c) return;
     float acc = 0.0;
-    for (uint i = 0; i < n; ++i) acc += element(c, i);
+    Cursor q = cursor(c, 0);
+    for (uint i = 0; i < n; ++i, advance(q, 1)) acc += dy[q.at];
     store(c, acc);
     return;
   }
   const uint c = PTN_GROUP_ID.x, t = gl_LocalInvocationID.x;
   float acc = 0.0;
-  for (uint i = t; i < n; i += kSlots) acc += element(c, i);
+  Cursor q = cursor(c, t);
+  for (uint i = t; i < n; i += kSlots, advance(q, kSlots)) acc += dy[q.at];
   partial[t] = acc;
   barrier();
   for (uint half_size = kSlots / 2; half_size > 0; half_size /= 2) {

@@ -20,6 +20,13 @@ float conv_activate(float x) { return activation_apply(pc.p.activation, x); }
 // previous = the output's value when accumulating (else 0) and bias = 0 without one.
 float conv_output(float acc, float previous, float bias_value) { return conv_activate(previous + acc + bias_value); }
 
+// n / d for n < 2^23 and d > 0, as a float division: (n + 0.5) / d lies at least 0.5 / d
+// from an integer and is rounded by less than that, so truncating it is exact. lavapipe
+// runs an integer division as a loop over the lanes, a float one vectorised.
+uint conv_div(uint n, uint d) { return uint((float(n) + 0.5) / float(d)); }
+int conv_div(int n, int d) { return int(conv_div(uint(n), uint(d))); }
+ivec3 conv_div(ivec3 n, ivec3 d) { return ivec3(conv_div(n.x, d.x), conv_div(n.y, d.y), conv_div(n.z, d.z)); }
+
 // (d, h, w) of a linear position in a d x h x w grid.
 uvec3 conv_unflatten(uint i, uint h, uint w) { return uvec3(i / (h * w), (i / w) % h, i % w); }
 

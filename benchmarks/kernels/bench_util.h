@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <map>
+#include <string_view>
 #include <vector>
 
 #include "runtime/context.h"
@@ -45,8 +46,9 @@ inline double copy_bandwidth(double bytes) {
 
 // Replays `graph` once untimed (first-touch pages, lazily created objects), then once
 // per iteration, setting the iteration time to the sum of its nodes' GPU times and the
-// counters GFLOP_per_s and GB_per_s from the work the nodes declared.
-inline void run_timed(benchmark::State& state, rt::Graph& graph) {
+// counters GFLOP_per_s and GB_per_s from the work the nodes declared; with `only`, of the
+// nodes whose name ends with it.
+inline void run_timed(benchmark::State& state, rt::Graph& graph, std::string_view only = {}) {
   graph.run();
   if (graph.profile().empty()) {
     state.SkipWithError("the device's queue has no timestamps");
@@ -57,6 +59,7 @@ inline void run_timed(benchmark::State& state, rt::Graph& graph) {
     graph.run();
     double ms = 0;
     for (const rt::NodeProfile& p : graph.profile()) {
+      if (!std::string_view(p.name).ends_with(only)) continue;
       ms += p.ms;
       flops += p.work.flops;
       bytes += p.work.bytes;

@@ -1,5 +1,7 @@
-// conv_transpose3d forward, backward-data and backward-weight at the paper's decoder layers, batch 6.
+// conv_transpose3d forward, backward-data and backward-weight at the paper's decoder layers,
+// batch 6; and two of its memory-bound parts alone: the forward's conv_col2im and bias_grad.
 #include "bench_util.h"
+#include "nn/conv_gemm.h"
 #include "nn/conv_transpose3d.h"
 
 namespace {
@@ -15,7 +17,7 @@ const Layer kLayers[] = {{"deconv1", {6, 512, 3, 3, 3}, {512, 256, 4, 4, 4}, 1, 
                          {"deconv2", {6, 256, 6, 6, 6}, {256, 96, 5, 5, 5}, 2, 0},
                          {"deconv3", {6, 96, 15, 15, 15}, {96, 1, 6, 6, 6}, 2, 1}};
 
-enum Direction { kForward, kBackwardData, kBackwardWeight };
+enum Direction { kForward, kBackwardData, kBackwardWeight, kCol2im };
 
 void BM_conv_transpose3d(benchmark::State& state, Direction dir) {
   rt::Context& ctx = bench::context();
@@ -30,13 +32,31 @@ void BM_conv_transpose3d(benchmark::State& state, Direction dir) {
   ctx.upload(x.buffer(), std::vector<float>(x.numel(), 0.5f));
   ctx.upload(w.buffer(), std::vector<float>(w.numel(), 0.01f));
   rt::Graph g(ctx);
-  if (dir == kForward) nn::conv_transpose3d_forward(g, x, w, b, y, p);
+  if (dir == kForward || dir == kCol2im) nn::conv_transpose3d_forward(g, x, w, b, y, p);
   if (dir == kBackwardData) nn::conv_transpose3d_backward_data(g, y, w, x, p);
   if (dir == kBackwardWeight) nn::conv_transpose3d_backward_weight(g, x, y, w, b, p);
+  bench::run_timed(state, g, dir == kCol2im ? "col2im" : "");
+}
+
+// The bias gradient of each layer's output, dy [6, channels, positions].
+void BM_bias_grad(benchmark::State& state) {
+  rt::Context& ctx = bench::context();
+  const Layer& l = kLayers[state.range(0)];
+  state.SetLabel(l.name);
+  nn::ConvTranspose3dParams p;
+  p.stride = {l.stride, l.stride, l.stride};
+  p.padding = {l.pad, l.pad, l.pad};
+  const nn::Shape ys = nn::conv_transpose3d_output_shape(l.x, l.w, p);
+  nn::Tensor dy(ctx, ys, "dy"), db(ctx, {l.w[1]}, "db");
+  ctx.upload(dy.buffer(), std::vector<float>(dy.numel(), 0.5f));
+  rt::Graph g(ctx);
+  nn::bias_grad(g, ys[0], ys[1], std::uint64_t{ys[2]} * ys[3] * ys[4], dy.buffer(), db.buffer(), false, "bias_grad");
   bench::run_timed(state, g);
 }
 BENCHMARK_CAPTURE(BM_conv_transpose3d, forward, kForward)->DenseRange(0, 2)->Apply(bench::repeated);
 BENCHMARK_CAPTURE(BM_conv_transpose3d, backward_data, kBackwardData)->DenseRange(0, 2)->Apply(bench::repeated);
 BENCHMARK_CAPTURE(BM_conv_transpose3d, backward_weight, kBackwardWeight)->DenseRange(0, 2)->Apply(bench::repeated);
+BENCHMARK_CAPTURE(BM_conv_transpose3d, conv_col2im, kCol2im)->DenseRange(0, 2)->Apply(bench::repeated);
+BENCHMARK(BM_bias_grad)->DenseRange(0, 2)->Apply(bench::repeated);
 
 }  // namespace

@@ -49,6 +49,19 @@ TEST_F(VkTest, IouMatchesTheReference) {
   }
 }
 
+// The CPU build (sizes a multiple of 4) and the storage build, forced by a texel-buffer
+// limit, count the same.
+TEST_F(VkTest, IouBuildsCountTheSame) {
+  const nn::Shape s{6, 32, 32, 32};
+  std::vector<float> pred, truth;
+  volumes(nn::numel(s), 3, pred, truth);
+  const Result texel = device_iou(ctx(), s, pred, truth);
+  lower_limits("texel_buffer_elements=1");
+  const Result storage = device_iou(ctx(), s, pred, truth);
+  EXPECT_EQ(texel.counts, storage.counts);
+  EXPECT_EQ(texel.iou, storage.iou);
+}
+
 TEST_F(VkTest, IouOfEmptyUnionIsOneAndDisjointIsZero) {
   const nn::Shape s{3, 2, 2, 2};
   std::vector<float> pred(24, 0.0f), truth(24, 0.0f);

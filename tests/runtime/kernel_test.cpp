@@ -1,5 +1,6 @@
 // Kernels: interfaces reflected from SPIR-V, checks of launches against them,
 // the kernel and pipeline caches.
+#include <algorithm>
 #include <filesystem>
 
 #include "nn/axpy.h"
@@ -67,8 +68,13 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
 TEST(Reflect, RejectsWordsThatAreNotSpirv) {
   const std::uint32_t junk[] = {0xdeadbeef, 1, 2, 3, 4, 5};
   EXPECT_NE(error_of([&] { rt::reflect(junk, "junk"); }).find("shader 'junk': not SPIR-V"), std::string::npos);
+  // Cut inside the last instruction of more than one word.
   std::vector<std::uint32_t> cut(shaders::reduce_sum.words, shaders::reduce_sum.words + shaders::reduce_sum.word_count);
-  cut.resize(cut.size() - 3);
+  std::size_t inside = 0;
+  for (std::size_t at = 5; at < cut.size(); at += std::max<std::uint32_t>(1, cut[at] >> 16))
+    if ((cut[at] >> 16) > 1) inside = at + 1;
+  ASSERT_GT(inside, 5u);
+  cut.resize(inside);
   EXPECT_NE(error_of([&] { rt::reflect(cut, "cut"); }).find("truncated"), std::string::npos);
 }
 

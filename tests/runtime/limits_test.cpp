@@ -10,6 +10,7 @@
 #include "ptn_nn_shaders.h"
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
+#include "runtime/loader.h"
 #include "shaders/axpy.h"
 #include "tests/vk_test.h"
 
@@ -126,6 +127,19 @@ TEST(Limits, LavapipeLoopLimitIsKnown) {
   rt::Context ctx(lowered(""));
   if (ctx.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
   EXPECT_EQ(ctx.limits().max_loop_iterations, 65535u);
+}
+
+// The runtime asks lavapipe for 512-bit vectors on AVX-512 hosts unless the user chose a
+// width (runtime/loader.h); the device's name says which width it compiles for.
+TEST(Limits, LavapipeUsesTheVectorWidthAsked) {
+  rt::Context ctx(lowered(""));
+  if (ctx.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
+  const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  if (rt::cpu_has_avx512()) {
+    ASSERT_NE(width, nullptr);
+  }
+  if (!width) GTEST_SKIP() << "no AVX-512 and no LP_NATIVE_VECTOR_WIDTH: lavapipe's own default";
+  EXPECT_NE(ctx.info().name.find(std::string(width) + " bits"), std::string::npos) << ctx.info().name;
 }
 
 // With at most 10 loop iterations per invocation, a 100-long dot product runs in
