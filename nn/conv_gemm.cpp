@@ -211,10 +211,20 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     return;
   }
   // The column buffer holds whole objects, as many as one descriptor may cover: a device
-  // with a small maxStorageBufferRange (or a large batch) takes them in pieces.
+  // with a small maxStorageBufferRange (or a large batch) takes them in pieces. col2im's
+  // invocations per object: per row (b, lc, d) and residue of w modulo its stride, a
+  // multiple of 8; fewer than 2^21 a piece, where its divisions are exact (conv_div).
   const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
-  const std::uint32_t per_piece = static_cast<std::uint32_t>(
-      std::clamp<std::uint64_t>(ctx.limits().max_storage_buffer_range / object_bytes, 1, geo.batch));
+  const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
+  const std::uint64_t object_invocations =
+      std::uint64_t{geo.large_c} * geo.large[0] * geo.stride[2] * ((per_residue + 7) / 8 * 8);
+  constexpr std::uint64_t kExactDivisions = 1u << 21;
+  if (object_invocations >= kExactDivisions)
+    throw rt::Error(name + ": col2im would need " + std::to_string(object_invocations) +
+                    " invocations per object; fewer than 2^21 are supported");
+  const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
+      std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / object_invocations), 1,
+      geo.batch));
   const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
   // Columns as texel buffers where they fit, on CPU devices (conv_col2im.comp).
   const rt::Kernel& col2im =
@@ -236,11 +246,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
-    // Per row (b, lc, d) and residue of w modulo its stride, a multiple of 8 invocations.
-    const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
-    const std::uint64_t invocations =
-        std::uint64_t{piece.batch} * geo.large_c * geo.large[0] * geo.stride[2] * ((per_residue + 7) / 8 * 8);
-    g.dispatch(col2im, col2im.groups_for({invocations, 1, 1}),
+    g.dispatch(col2im, col2im.groups_for({piece.batch * object_invocations, 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");
   }

@@ -20,10 +20,15 @@ float conv_activate(float x) { return activation_apply(pc.p.activation, x); }
 // previous = the output's value when accumulating (else 0) and bias = 0 without one.
 float conv_output(float acc, float previous, float bias_value) { return conv_activate(previous + acc + bias_value); }
 
-// n / d for n < 2^23 and d > 0, as a float division: (n + 0.5) / d lies at least 0.5 / d
-// from an integer and is rounded by less than that, so truncating it is exact. lavapipe
-// runs an integer division as a loop over the lanes, a float one vectorised.
-uint conv_div(uint n, uint d) { return uint((float(n) + 0.5) / float(d)); }
+// n / d for n < 2^21 and d > 0 without an integer division, which lavapipe runs as a loop
+// over the lanes: a float quotient, within 1 of n / d even at the 2.5 ulp Vulkan allows a
+// division, corrected by the remainder.
+uint conv_div(uint n, uint d) {
+  uint q = uint((float(n) + 0.5) / float(d));
+  q -= uint(q * d > n);
+  q += uint((q + 1u) * d <= n);
+  return q;
+}
 int conv_div(int n, int d) { return int(conv_div(uint(n), uint(d))); }
 ivec3 conv_div(ivec3 n, ivec3 d) { return ivec3(conv_div(n.x, d.x), conv_div(n.y, d.y), conv_div(n.z, d.z)); }
 
