@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "shaders/conv.h"
 
@@ -19,6 +20,8 @@ constexpr std::uint64_t kColumnsBelowRows = 32;
 
 // bias_grad sums at most this many elements per channel in one invocation.
 constexpr double kSerialBiasSum = 256;
+// Slots an invocation of bias_grad's CPU build.
+constexpr std::uint32_t kBiasRun = 16;
 
 // Lanes: one subgroup of lanes, 8 rows each. Tiled: 16 x 16 threads, 64 x 64 tiles.
 // Columns: one subgroup of lanes, 8 rows, 8 columns each.
@@ -155,6 +158,27 @@ GemmVariant variant_from_environment() {
   throw rt::Error("PTN_GEMM_VARIANT is \"" + name + "\"; expected lanes, tiled or columns");
 }
 
+// col2im's variant: on CPU devices the rows variant where the w axis is small enough to
+// unroll (its outputs in registers) and the columns fit an rgba32f view; otherwise the
+// columns as r32f texels where they fit; on GPUs (the tiled GEMM) storage buffers.
+struct Col2im {
+  const rt::Kernel& kernel;
+  bool rows;
+};
+Col2im col2im_kernel(rt::Context& ctx, GemmVariant v, const ConvGeometry& geo, const rt::BufferView& col) {
+  constexpr std::uint32_t kRowsMaxW = 32, kRowsMaxUnroll = 256;
+  rt::KernelSpec spec = elementwise_spec(ctx);
+  if (ctx.info().type == "CPU" && v != GemmVariant::Tiled && geo.large[2] <= kRowsMaxW && geo.small[2] <= kRowsMaxW &&
+      geo.kernel[2] * geo.small[2] <= kRowsMaxUnroll && rt::fits_texel_view(ctx.limits(), col, 4)) {
+    spec.constants = {{3, geo.large[2]}, {4, geo.small[2]}, {5, geo.kernel[2]}, {6, geo.stride[2]}, {7, geo.pad[2]}};
+    return {ctx.kernel(shaders::conv_col2im_rows, spec), true};
+  }
+  return {ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
+                                                                                        : shaders::conv_col2im,
+                     spec),
+          false};
+}
+
 }  // namespace
 
 GemmVariant resolve_variant(const rt::Context& ctx, GemmVariant v, std::uint64_t rows) {
@@ -213,11 +237,12 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   // The column buffer holds whole objects, as many as one descriptor may cover: a device
   // with a small maxStorageBufferRange (or a large batch) takes them in pieces. col2im's
   // invocations per object: per row (b, lc, d) and residue of w modulo its stride, a
-  // multiple of 8; fewer than 2^21 a piece, where its divisions are exact (conv_div).
+  // multiple of 8, or one per row (b, lc, d, h) in the rows variant; fewer than 2^21 a
+  // piece, where their divisions are exact (conv_div).
   const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
   const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
   const std::uint64_t object_invocations =
-      std::uint64_t{geo.large_c} * geo.large[0] * geo.stride[2] * ((per_residue + 7) / 8 * 8);
+      std::uint64_t{geo.large_c} * geo.large[0] * std::max<std::uint64_t>(geo.large[1], geo.stride[2] * ((per_residue + 7) / 8 * 8));
   constexpr std::uint64_t kExactDivisions = 1u << 21;
   if (object_invocations >= kExactDivisions)
     throw rt::Error(name + ": col2im would need " + std::to_string(object_invocations) +
@@ -225,12 +250,9 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
       std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / object_invocations), 1,
       geo.batch));
-  const rt::BufferView col = g.scratch(per_piece * object_bytes, name + " columns");
-  // Columns as texel buffers where they fit, on CPU devices (conv_col2im.comp).
-  const rt::Kernel& col2im =
-      ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
-                                                                                   : shaders::conv_col2im,
-                 elementwise_spec(ctx));
+  // Whole rgba32f texels, for the rows variant.
+  const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
+  const auto [col2im, rows] = col2im_kernel(ctx, v, geo, col);
   const bool has_bias = bias.buffer != nullptr;
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
     ConvGeometry piece = geo;
@@ -246,7 +268,9 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
-    g.dispatch(col2im, col2im.groups_for({piece.batch * object_invocations, 1, 1}),
+    const std::uint64_t invocations = std::uint64_t{piece.batch} * geo.large_c * geo.large[0] *
+                                      (rows ? geo.large[1] : geo.stride[2] * ((per_residue + 7) / 8 * 8));
+    g.dispatch(col2im, col2im.groups_for({invocations, 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");
   }
@@ -286,11 +310,16 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   std::uint32_t wg = 1;
   while (wg * 2 <= max_wg) wg *= 2;
   check_loop("bias_grad", g.context(), serial ? n : (n + wg - 1) / wg);
+  // The CPU build gives an invocation `run` slots (shaders/bias_grad.comp).
+  const bool cpu =
+      wg >= 4 && stream_cpu_takes(g.context(), {dy}) && rt::fits_texel_view(g.context().limits(), dy, 4);
   rt::KernelSpec spec;
-  spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : wg, 1, 1};
+  const std::uint32_t run = std::min<std::uint32_t>(kBiasRun, wg);
+  spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : cpu ? wg / run : wg, 1, 1};
   spec.constants = {{3, serial ? 1u : wg}};
+  if (cpu) spec.constants.push_back({4, run});
   spec.shared_memory = (serial ? 1 : wg) * sizeof(float);
-  const rt::Kernel& k = g.context().kernel(shaders::bias_grad, spec);
+  const rt::Kernel& k = g.context().kernel(cpu ? shaders::bias_grad_cpu : shaders::bias_grad, spec);
   const std::array<std::uint32_t, 3> groups =
       serial ? k.groups_for({channels, 1, 1}) : std::array<std::uint32_t, 3>{channels, 1, 1};
   ConvOptions o;

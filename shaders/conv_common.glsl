@@ -30,6 +30,7 @@ uint conv_div(uint n, uint d) {
   return q;
 }
 int conv_div(int n, int d) { return int(conv_div(uint(n), uint(d))); }
+ivec2 conv_div(ivec2 n, ivec2 d) { return ivec2(conv_div(n.x, d.x), conv_div(n.y, d.y)); }
 ivec3 conv_div(ivec3 n, ivec3 d) { return ivec3(conv_div(n.x, d.x), conv_div(n.y, d.y), conv_div(n.z, d.z)); }
 
 // (d, h, w) of a linear position in a d x h x w grid.

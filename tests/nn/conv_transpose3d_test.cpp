@@ -34,6 +34,8 @@ std::vector<Case> cases() {
       {{2, 3, 2, 3, 4}, {3, 5, 3, 2, 3}, params({2, 1, 3}, {1, 0, 1}, {1, 0, 2})},
       {{1, 7, 5, 4, 3}, {7, 9, 1, 1, 1}, params({1, 1, 1}, {0, 0, 0})},
       {{3, 2, 4, 4, 4}, {2, 3, 3, 3, 3}, params({3, 3, 3}, {2, 2, 2}, {0, 1, 2}, A::Tanh)},
+      // 35 wide: more than col2im's rows variant unrolls (nn/conv_gemm.cpp).
+      {{1, 2, 2, 2, 18}, {2, 3, 2, 2, 3}, params({1, 1, 2}, {0, 0, 1})},
   };
 }
 
@@ -90,6 +92,33 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithTiled) {
 
 TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
+}
+
+// col2im's rows variant (CPU devices, columns as rgba32f texels) adds the same terms in
+// the same order as the storage build it replaces there.
+TEST_F(ConvTranspose3dTest, Col2imVariantsGiveTheSameBits) {
+  auto forward = [&](const Case& c) {
+    const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
+    const auto b = random_floats(c.w[1], 3);
+    nn::Tensor tx(ctx(), c.x, "x"), tw(ctx(), c.w, "w"), tb(ctx(), {c.w[1]}, "b");
+    nn::Tensor ty(ctx(), nn::conv_transpose3d_output_shape(c.x, c.w, c.p), "y");
+    ctx().upload(tx.buffer(), x);
+    ctx().upload(tw.buffer(), w);
+    ctx().upload(tb.buffer(), b);
+    rt::Graph g(ctx());
+    nn::conv_transpose3d_forward(g, tx, tw, tb, ty, c.p);
+    g.run();
+    return ctx().download<float>(ty.buffer());
+  };
+  std::vector<std::vector<float>> rows;
+  for (const Case& c : cases()) rows.push_back(forward(c));
+  lower_limits("texel_buffer_elements=1");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    const auto storage = forward(cases()[i]);
+    ASSERT_EQ(rows[i].size(), storage.size());
+    EXPECT_EQ(std::memcmp(rows[i].data(), storage.data(), storage.size() * sizeof(float)), 0);
+  }
 }
 
 TEST(ConvTranspose3dReference, OutputShapesFollowPyTorch) {
