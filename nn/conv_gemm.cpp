@@ -174,7 +174,7 @@ Col2im col2im_kernel(rt::Context& ctx, GemmVariant v, const ConvGeometry& geo, c
     return {ctx.kernel(shaders::conv_col2im_rows, spec), true};
   }
   return {ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
-                                                                                        : shaders::conv_col2im,
+                                                                                       : shaders::conv_col2im,
                      spec),
           false};
 }
@@ -242,7 +242,8 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
   const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
   const std::uint64_t object_invocations =
-      std::uint64_t{geo.large_c} * geo.large[0] * std::max<std::uint64_t>(geo.large[1], geo.stride[2] * ((per_residue + 7) / 8 * 8));
+      std::uint64_t{geo.large_c} * geo.large[0] *
+      std::max<std::uint64_t>(geo.large[1], geo.stride[2] * ((per_residue + 7) / 8 * 8));
   constexpr std::uint64_t kExactDivisions = 1u << 21;
   if (object_invocations >= kExactDivisions)
     throw rt::Error(name + ": col2im would need " + std::to_string(object_invocations) +
@@ -311,8 +312,7 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   while (wg * 2 <= max_wg) wg *= 2;
   check_loop("bias_grad", g.context(), serial ? n : (n + wg - 1) / wg);
   // The CPU build gives an invocation `run` slots (shaders/bias_grad.comp).
-  const bool cpu =
-      wg >= 4 && stream_cpu_takes(g.context(), {dy}) && rt::fits_texel_view(g.context().limits(), dy, 4);
+  const bool cpu = wg >= 4 && stream_cpu_takes(g.context(), {dy}) && rt::fits_texel_view(g.context().limits(), dy, 4);
   rt::KernelSpec spec;
   const std::uint32_t run = std::min<std::uint32_t>(kBiasRun, wg);
   spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : cpu ? wg / run : wg, 1, 1};
