@@ -238,18 +238,20 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   // with a small maxStorageBufferRange (or a large batch) takes them in pieces. col2im's
   // invocations per object: per row (b, lc, d) and residue of w modulo its stride, a
   // multiple of 8, or one per row (b, lc, d, h) in the rows variant; fewer than 2^21 a
-  // piece, where their divisions are exact (conv_div).
+  // piece in either, where their divisions are exact (conv_div).
   const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
   const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
-  const std::uint64_t object_invocations =
-      std::uint64_t{geo.large_c} * geo.large[0] *
-      std::max<std::uint64_t>(geo.large[1], geo.stride[2] * ((per_residue + 7) / 8 * 8));
+  const auto object_invocations = [&](bool rows) {
+    return std::uint64_t{geo.large_c} * geo.large[0] *
+           (rows ? geo.large[1] : geo.stride[2] * ((per_residue + 7) / 8 * 8));
+  };
+  const std::uint64_t most_invocations = std::max(object_invocations(false), object_invocations(true));
   constexpr std::uint64_t kExactDivisions = 1u << 21;
-  if (object_invocations >= kExactDivisions)
-    throw rt::Error(name + ": col2im would need " + std::to_string(object_invocations) +
+  if (most_invocations >= kExactDivisions)
+    throw rt::Error(name + ": col2im would need " + std::to_string(most_invocations) +
                     " invocations per object; fewer than 2^21 are supported");
   const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
-      std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / object_invocations), 1,
+      std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / most_invocations), 1,
       geo.batch));
   // Whole rgba32f texels, for the rows variant.
   const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
@@ -269,9 +271,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
-    const std::uint64_t invocations = std::uint64_t{piece.batch} * geo.large_c * geo.large[0] *
-                                      (rows ? geo.large[1] : geo.stride[2] * ((per_residue + 7) / 8 * 8));
-    g.dispatch(col2im, col2im.groups_for({invocations, 1, 1}),
+    g.dispatch(col2im, col2im.groups_for({piece.batch * object_invocations(rows), 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                push, {0, double(col.size + elements * sizeof(float))}, part + " col2im");
   }
