@@ -318,7 +318,9 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : cpu ? wg / run : wg, 1, 1};
   spec.constants = {{3, serial ? 1u : wg}};
   if (cpu) spec.constants.push_back({4, run});
-  spec.shared_memory = (serial ? 1 : wg) * sizeof(float);
+  // The partial sums: a float per slot, or a vec4 per 4 slots (at least one) in the CPU build.
+  const std::uint32_t slots = serial ? 1 : wg;
+  spec.shared_memory = (cpu ? (slots + 3) / 4 * 4 : slots) * sizeof(float);
   const rt::Kernel& k = g.context().kernel(cpu ? shaders::bias_grad_cpu : shaders::bias_grad, spec);
   const std::array<std::uint32_t, 3> groups =
       serial ? k.groups_for({channels, 1, 1}) : std::array<std::uint32_t, 3>{channels, 1, 1};

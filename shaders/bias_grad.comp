@@ -20,6 +20,7 @@
 #include "conv_common.glsl"
 #ifdef PTN_STREAM_CPU
 #include "stream.glsl"
+#include "texel_run.glsl"
 PTN_STREAM_IN(0, dy);
 #define DY(at) PTN_LOAD1(dy, at)
 #else
@@ -63,22 +64,15 @@ void serial_sum() {
 
 #ifdef PTN_STREAM_CPU
 layout(constant_id = 4) const uint kRun = 16;  // slots an invocation: a multiple of 4, at most kSlots
-const uint kTexels = kRun / 4u + 1u;          // texels a run of kRun floats can touch
+const uint kTexels = PTN_RUN_TEXELS(kRun);
 shared vec4 partial[(kSlots + 3u) / 4u];  // one in the serial mode
 
-// Floats at .. at + kRun - 1 of dy (the last texel clamped to the view); the shift by
-// at % 4 as selects, so that every index is a constant once the loops are unrolled.
+// Floats at .. at + kRun - 1 of dy.
 void load_run(uint at, out float f[kRun]) {
   float t[4 * kTexels];
-  const uint first = at / 4u, shift = at % 4u, last = uint(imageSize(dy)) - 1u;
-  for (uint q = 0; q < kTexels; ++q) {
-    const vec4 v = PTN_LOAD4(dy, min(first + q, last));
-    t[4 * q] = v.x;
-    t[4 * q + 1] = v.y;
-    t[4 * q + 2] = v.z;
-    t[4 * q + 3] = v.w;
-  }
-  for (uint j = 0; j < kRun; ++j) f[j] = shift == 0u ? t[j] : shift == 1u ? t[j + 1] : shift == 2u ? t[j + 2] : t[j + 3];
+  const uint shift = at % 4u;
+  PTN_LOAD_RUN(dy, at / 4u, imageSize(dy) - 1, kTexels, t);
+  for (uint j = 0; j < kRun; ++j) f[j] = PTN_RUN_AT(t, shift, j);
 }
 
 void main() {

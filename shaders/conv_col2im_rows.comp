@@ -11,6 +11,7 @@
 // take consecutive lc, so every lane has the same taps and trip counts.
 #include "kernel.glsl"
 #include "conv_common.glsl"
+#include "texel_run.glsl"
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer col;
 layout(binding = 1) readonly buffer Bias { float bias[]; };
@@ -22,7 +23,7 @@ layout(constant_id = 4) const int kSmallW = 1;
 layout(constant_id = 5) const int kKW = 1;
 layout(constant_id = 6) const int kSW = 1;
 layout(constant_id = 7) const int kPW = 0;
-const int kTexels = (kSmallW + 6) / 4;  // texels a run of kSmallW floats can touch
+const int kTexels = PTN_RUN_TEXELS(kSmallW);
 
 void main() {
   const uint S = conv_small_size(), T = conv_taps(), N = pc.p.batch * S;
@@ -54,18 +55,11 @@ void main() {
         // The run col[at .. at + kSmallW - 1]: texels at / 4 .., shifted by at % 4.
         const uint at = (row_t + uint(tw)) * N + row_s, first = at / 4u, shift = at % 4u;
         float f[4 * kTexels];
-        for (int q = 0; q < kTexels; ++q) {
-          const vec4 v = imageLoad(col, min(int(first) + q, last_texel));
-          f[4 * q] = v.x;
-          f[4 * q + 1] = v.y;
-          f[4 * q + 2] = v.z;
-          f[4 * q + 3] = v.w;
-        }
+        PTN_LOAD_RUN(col, first, last_texel, kTexels, f);
         for (int sw = 0; sw < kSmallW; ++sw) {
           const int lw = sw * kSW - kPW + tw;
           if (lw < 0 || lw >= kLargeW) continue;
-          const float v = shift == 0u ? f[sw] : shift == 1u ? f[sw + 1] : shift == 2u ? f[sw + 2] : f[sw + 3];
-          acc[lw] += v;
+          acc[lw] += PTN_RUN_AT(f, shift, sw);
         }
       }
     }
