@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "nn/channels_last.h"
 #include "nn/launch.h"
 #include "nn/stream.h"
 #include "ptn_nn_shaders.h"
@@ -32,7 +33,32 @@ std::uint32_t variant_constant(GemmVariant v) {
   return v == GemmVariant::Tiled ? 1 : v == GemmVariant::Columns ? 2 : 0;
 }
 
-rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n) {
+// k a part of a split sum takes at most: each invocation's loop stays below the device's
+// iteration limit.
+std::uint64_t gemm_chunk(const rt::Context& ctx, GemmVariant v) {
+  const std::uint64_t per_trip = v == GemmVariant::Tiled     ? 16
+                                 : v == GemmVariant::Columns ? 1
+                                                             : 4;  // k per loop iteration
+  return std::max<std::uint64_t>(1, ctx.limits().max_loop_iterations / 2) * per_trip;
+}
+bool split_sum(const rt::Context& ctx, GemmVariant v, std::uint64_t k) { return k > gemm_chunk(ctx, v); }
+
+// What a launch does to its sums before it stores them (shaders/conv_epilogue.glsl):
+// accumulate into its output (requested, or a split sum's later parts), add a bias,
+// activate. For the GEMM kernels, also whether every 8-column block of C is packed.
+struct Epilogue {
+  bool accumulates = false, bias = false;
+  Activation activation = Activation::None;
+  bool packed = false;
+};
+
+void add_epilogue_constants(rt::KernelSpec& spec, const Epilogue& e) {
+  spec.constants.insert(spec.constants.end(),
+                        {{8, e.accumulates ? 1u : 0u}, {9, e.bias ? 1u : 0u}, activation_constant(10, e.activation)});
+}
+
+rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n, std::uint64_t k,
+                         const Epilogue& e) {
   rt::KernelSpec spec;
   if (v == GemmVariant::Tiled) {
     spec.workgroup = {16, 16, 1};
@@ -45,6 +71,10 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
         {3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }
+  spec.constants.push_back({7, e.packed ? 1u : 0u});
+  Epilogue parts = e;
+  parts.accumulates = e.accumulates || split_sum(ctx, v, k);
+  add_epilogue_constants(spec, parts);
   return spec;
 }
 
@@ -121,10 +151,7 @@ std::string name_or(const ConvOptions& o, const char* fallback) { return o.name.
 // output; bias and activation apply once, in the last. The output is the last arg.
 void dispatch_gemm(rt::Graph& g, const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n, std::uint64_t K,
                    std::vector<rt::Arg> args, shader::ConvPush push, rt::Work work, const std::string& name) {
-  const std::uint64_t per_trip = v == GemmVariant::Tiled     ? 16
-                                 : v == GemmVariant::Columns ? 1
-                                                             : 4;  // k per loop iteration
-  const std::uint64_t chunk = std::max<std::uint64_t>(1, g.context().limits().max_loop_iterations / 2) * per_trip;
+  const std::uint64_t chunk = gemm_chunk(g.context(), v);
   const std::uint64_t parts = std::max<std::uint64_t>(1, (K + chunk - 1) / chunk);
   const std::uint32_t tiles = n_tiles(v, std::min(K, chunk));
   const auto groups = gemm_groups(k, v, m, n, tiles);
@@ -165,12 +192,16 @@ struct Col2im {
   const rt::Kernel& kernel;
   bool rows;
 };
-Col2im col2im_kernel(rt::Context& ctx, GemmVariant v, const ConvGeometry& geo, const rt::BufferView& col) {
+Col2im col2im_kernel(rt::Context& ctx, GemmVariant v, const ConvGeometry& geo, const rt::BufferView& col,
+                     const Epilogue& e) {
   constexpr std::uint32_t kRowsMaxW = 32, kRowsMaxUnroll = 256;
   rt::KernelSpec spec = elementwise_spec(ctx);
+  add_epilogue_constants(spec, e);
   if (ctx.info().type == "CPU" && v != GemmVariant::Tiled && geo.large[2] <= kRowsMaxW && geo.small[2] <= kRowsMaxW &&
       geo.kernel[2] * geo.small[2] <= kRowsMaxUnroll && rt::fits_texel_view(ctx.limits(), col, 4)) {
-    spec.constants = {{3, geo.large[2]}, {4, geo.small[2]}, {5, geo.kernel[2]}, {6, geo.stride[2]}, {7, geo.pad[2]}};
+    spec.constants.insert(
+        spec.constants.end(),
+        {{3, geo.large[2]}, {4, geo.small[2]}, {5, geo.kernel[2]}, {6, geo.stride[2]}, {7, geo.pad[2]}});
     return {ctx.kernel(shaders::conv_col2im_rows, spec), true};
   }
   return {ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
@@ -203,7 +234,8 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const rt::Kernel& k = g.context().kernel(
       gemm_code(g.context(), v, layout, {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
                 weight, large),
-      gemm_spec(g.context(), v, layout, geo.batch * geo.small_size()));
+      gemm_spec(g.context(), v, layout, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
+                {o.accumulate, bias.buffer != nullptr, o.activation, geo.small_size() % 8 == 0}));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
@@ -220,14 +252,20 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
   const GemmVariant v = resolve_variant(ctx, o.variant, m);
-  const rt::Kernel& gemm = ctx.kernel(
-      gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small),
-      gemm_spec(ctx, v, layout, n));
+  const auto gemm_kernel = [&](const Epilogue& e) -> const rt::Kernel& {
+    return ctx.kernel(gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4},
+                                weight, small),
+                      gemm_spec(ctx, v, layout, n, geo.small_c, e));
+  };
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
                       geo.small == geo.large && bias.buffer == nullptr && o.activation == Activation::None;
   if (direct) {
+    Epilogue e;
+    e.accumulates = o.accumulate;
+    e.packed = geo.small_size() % 8 == 0;
+    const rt::Kernel& gemm = gemm_kernel(e);
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                   push_of(geo, o, CONV_FLAG_DIRECT),
@@ -253,10 +291,15 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
       std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / most_invocations), 1,
       geo.batch));
+  // The columns' rows are the pieces' objects x positions long.
+  const std::uint64_t last_piece = geo.batch % per_piece == 0 ? per_piece : geo.batch % per_piece;
+  Epilogue columns;
+  columns.packed = per_piece * geo.small_size() % 8 == 0 && last_piece * geo.small_size() % 8 == 0;
+  const rt::Kernel& gemm = gemm_kernel(columns);
   // Whole rgba32f texels, for the rows variant.
   const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
-  const auto [col2im, rows] = col2im_kernel(ctx, v, geo, col);
   const bool has_bias = bias.buffer != nullptr;
+  const auto [col2im, rows] = col2im_kernel(ctx, v, geo, col, {o.accumulate, has_bias, o.activation});
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
     ConvGeometry piece = geo;
     piece.batch = std::min(per_piece, geo.batch - first);
@@ -280,19 +323,34 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
 void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView small, rt::BufferView large,
                       rt::BufferView grad, const ConvOptions& o) {
   check_geometry("conv_weight_grad", geo);
-  const GemmVariant v = resolve_variant(g.context(), o.variant, geo.small_c);
+  rt::Context& ctx = g.context();
+  const GemmVariant v = resolve_variant(ctx, o.variant, geo.small_c);
+  const std::string name = name_or(o, "conv_weight_grad");
   // A = small [batch][small_c][positions] with k = (batch, position): contiguous along
   // k within a batch when positions are a multiple of 4, along m with one position.
   const std::uint64_t S = geo.small_size();
-  const ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
-  const rt::Kernel& k = g.context().kernel(
-      gemm_code(g.context(), v, layout,
+  ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
+  // Otherwise the lanes variant reads a channels-last copy along m, 4 rows a texel
+  // (deconv1's and deconv3's weight gradients 1.4x faster, docs/benchmarks.md).
+  const std::uint64_t small_bytes = std::uint64_t{geo.batch} * geo.small_c * S * sizeof(float);
+  std::uint32_t flags = 0;
+  if (v == GemmVariant::Lanes && layout == kAScalar && geo.small_c % 4 == 0 &&
+      rt::fits_texel_view(ctx.limits(), {nullptr, 0, small_bytes}, 4) && rt::fits_texel_view(ctx.limits(), large)) {
+    const rt::BufferView copy = g.scratch(small_bytes, name + " channels last");
+    channels_last(g, geo.batch, geo.small_c, S, small, copy, name + " channels last");
+    small = copy;
+    layout = kAAlongM;
+    flags = CONV_FLAG_CHANNELS_LAST;
+  }
+  const rt::Kernel& k = ctx.kernel(
+      gemm_code(ctx, v, layout,
                 {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4}, small,
                 large),
-      gemm_spec(g.context(), v, layout, geo.large_c * geo.taps()));
+      gemm_spec(ctx, v, layout, geo.large_c * geo.taps(), geo.batch * S,
+                {o.accumulate, false, Activation::None, geo.large_c * geo.taps() % 8 == 0}));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
-                {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, 0),
-                {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name_or(o, "conv_weight_grad"));
+                {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, flags),
+                {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name);
 }
 
 void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions, rt::BufferView dy,

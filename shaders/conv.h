@@ -28,9 +28,10 @@ struct ConvPush {
 };
 PTN_SHADER_NAMESPACE_END
 
-#define CONV_FLAG_BIAS 1u        // add bias[channel of the output]
-#define CONV_FLAG_ACCUMULATE 2u  // out = act(out + sum + bias) instead of act(sum + bias)
-#define CONV_FLAG_DIRECT 4u      // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
-#define CONV_FLAG_FLIP 8u        // conv_gather: weight [large_c][small_c][taps], taps reversed
+#define CONV_FLAG_BIAS 1u            // add bias[channel of the output]
+#define CONV_FLAG_ACCUMULATE 2u      // out = act(out + sum + bias) instead of act(sum + bias)
+#define CONV_FLAG_DIRECT 4u          // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
+#define CONV_FLAG_FLIP 8u            // conv_gather: weight [large_c][small_c][taps], taps reversed
+#define CONV_FLAG_CHANNELS_LAST 16u  // conv_weight_grad: small as [batch][positions][small_c]
 
 #endif

@@ -6,6 +6,8 @@
 // With CONV_FLAG_DIRECT (1x1x1 kernel, stride 1, no pad) it writes large[b][lc][s].
 #include "kernel.glsl"
 #include "conv_common.glsl"
+#include "conv_epilogue.glsl"
+#define GEMM_ACCUMULATE conv_accumulates()
 
 #include "inputs.glsl"
 
@@ -42,7 +44,6 @@ float gemm_b(GemmK k, GemmCol c) { return c.valid ? PTN_READ(small, c.small_base
 
 // The column buffer (or, direct, the large tensor), binding 2.
 #define GEMM_C_BINDING 2
-#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
 uint gemm_c_index(uint m, GemmCol c) {
   return (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
 }

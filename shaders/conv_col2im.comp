@@ -15,6 +15,7 @@
 #include "kernel.glsl"
 #include "inputs.glsl"
 #include "conv_common.glsl"
+#include "conv_epilogue.glsl"
 
 PTN_INPUT(0, col);
 layout(binding = 1) readonly buffer Bias { float bias[]; };
@@ -45,7 +46,7 @@ void main() {
   const int mw_end = min(taps.z, s0.z + 1);
   const uint base = lc * T * N + b * S;
   const int last_tap = int(T) - 1;
-  const float bias_value = (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[lc] : 0.0;
+  const float bias_value = conv_adds_bias() ? bias[lc] : 0.0;
   uint i = ((b + pc.p.batch_begin) * pc.p.large_c + lc) * conv_large_size() + ld * pc.p.large_h * pc.p.large_w + uint(lw);
   for (uint lh = 0; lh < pc.p.large_h; ++lh, i += pc.p.large_w) {
     const int mh_end = min(conv_div(ksize.y - t0.y + stride.y - 1, stride.y), s0.y + 1);
@@ -68,7 +69,7 @@ void main() {
       }
     }
     if (valid)
-      large[i] = conv_output(acc, (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? large[i] : 0.0, bias_value);
+      large[i] = conv_output(acc, conv_accumulates() ? large[i] : 0.0, bias_value);
     // The next l_h: its tap along h one further, wrapping into the next small position.
     t0.y += 1;
     if (t0.y == stride.y) {

@@ -11,6 +11,7 @@
 // take consecutive lc, so every lane has the same taps and trip counts.
 #include "kernel.glsl"
 #include "conv_common.glsl"
+#include "conv_epilogue.glsl"
 #include "texel_run.glsl"
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer col;
@@ -64,8 +65,8 @@ void main() {
       }
     }
   }
-  const float bias_value = (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[lc] : 0.0;
-  const bool accumulate = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0;
+  const float bias_value = conv_adds_bias() ? bias[lc] : 0.0;
+  const bool accumulate = conv_accumulates();
   const uint i = (((b + pc.p.batch_begin) * pc.p.large_c + lc) * pc.p.large_d + ld) * pc.p.large_h * kLargeW +
                  lh * kLargeW;
   for (int w = 0; w < kLargeW; ++w)

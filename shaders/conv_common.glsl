@@ -8,17 +8,9 @@ uint conv_small_size() { return pc.p.small_d * pc.p.small_h * pc.p.small_w; }
 uint conv_large_size() { return pc.p.large_d * pc.p.large_h * pc.p.large_w; }
 uint conv_taps() { return pc.p.k_d * pc.p.k_h * pc.p.k_w; }
 
-// A push constant rather than activation.glsl's usual specialization constant: the
-// parts of a split sum (see gemm.glsl) use one pipeline and activate only in the last.
-float conv_activate(float x) { return activation_apply(pc.p.activation, x); }
-
 #define GEMM_K_BEGIN pc.p.k_begin
 #define GEMM_K_END (pc.p.k_begin + pc.p.k_count)
 #define GEMM_N_TILES pc.p.n_tiles
-
-// The value a kernel writes: act(previous + acc + bias), where the caller passes
-// previous = the output's value when accumulating (else 0) and bias = 0 without one.
-float conv_output(float acc, float previous, float bias_value) { return conv_activate(previous + acc + bias_value); }
 
 // n / d for n < 2^21 and d > 0 without an integer division, which lavapipe runs as a loop
 // over the lanes: a float quotient, within 1 of n / d even at the 2.5 ulp Vulkan allows a

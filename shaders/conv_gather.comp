@@ -7,6 +7,8 @@
 // gather convolution of dy with the weight transposed and flipped, no column buffer.
 #include "kernel.glsl"
 #include "conv_common.glsl"
+#include "conv_epilogue.glsl"
+#define GEMM_ACCUMULATE conv_accumulates()
 
 #include "inputs.glsl"
 
@@ -60,10 +62,9 @@ float gemm_b(GemmK k, GemmCol c) {
 
 // out_small, binding 3.
 #define GEMM_C_BINDING 3
-#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
 uint gemm_c_index(uint m, GemmCol c) { return c.out_base + m * conv_small_size(); }
 float gemm_finish(uint m, float acc, float previous) {
-  return conv_output(acc, previous, (pc.p.flags & CONV_FLAG_BIAS) != 0 ? bias[m] : 0.0);
+  return conv_output(acc, previous, conv_adds_bias() ? bias[m] : 0.0);
 }
 
 #include "gemm.glsl"

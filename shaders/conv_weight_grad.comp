@@ -3,9 +3,11 @@
 #extension GL_KHR_shader_subgroup_shuffle : require
 // dW[sc][lc][tap] (+)= sum_{b, s} small[b][sc][s] * large[b][lc][s*stride - pad + tap]:
 // the weight gradient of conv2d (small = dy, large = x), conv_transpose3d
-// (small = x, large = dy) and linear.
+// (small = x, large = dy) and linear; small may be laid out channels last.
 #include "kernel.glsl"
 #include "conv_common.glsl"
+#include "conv_epilogue.glsl"
+#define GEMM_ACCUMULATE conv_accumulates()
 
 #include "inputs.glsl"
 
@@ -30,24 +32,29 @@ GemmCol gemm_col(uint n) {
 }
 bool gemm_col_valid(GemmCol c) { return c.valid; }
 
+// With CONV_FLAG_CHANNELS_LAST small is [batch][positions][small_c] (nn/channels_last.h):
+// A(m, k) is small[k * small_c + m], 4 rows a texel.
+bool conv_channels_last() { return (pc.p.flags & CONV_FLAG_CHANNELS_LAST) != 0; }
+
 GemmK gemm_k(uint k) {
   const uint S = conv_small_size(), b = k / S, s = k % S;
   const ivec3 position = ivec3(conv_unflatten(s, pc.p.small_h, pc.p.small_w));
-  return GemmK(b * pc.p.small_c * S + s, b * pc.p.large_c * conv_large_size(), position, conv_origin(position));
+  const uint small_base = conv_channels_last() ? k * pc.p.small_c : b * pc.p.small_c * S + s;
+  return GemmK(small_base, b * pc.p.large_c * conv_large_size(), position, conv_origin(position));
 }
 void gemm_k_next(inout GemmK q) {
-  q.small_base += 1;
+  q.small_base += conv_channels_last() ? pc.p.small_c : 1;
   // The position's w, h, d and then the batch, each carrying into the next.
   const bvec3 wrap = conv_step(q.position, ivec3(pc.p.small_d, pc.p.small_h, pc.p.small_w));
   if (wrap.x) {
-    q.small_base += (pc.p.small_c - 1) * conv_small_size();
+    if (!conv_channels_last()) q.small_base += (pc.p.small_c - 1) * conv_small_size();
     q.large_base += pc.p.large_c * conv_large_size();
   }
   q.origin = conv_origin(q.position);
 }
 
 #define GEMM_A small
-#define GEMM_A_ROW_STRIDE conv_small_size()
+#define GEMM_A_ROW_STRIDE (conv_channels_last() ? 1u : conv_small_size())
 uint gemm_a_at(GemmK q) { return q.small_base; }
 
 float gemm_b(GemmK k, GemmCol c) {
@@ -57,7 +64,6 @@ float gemm_b(GemmK k, GemmCol c) {
 
 // The weight gradient, binding 2.
 #define GEMM_C_BINDING 2
-#define GEMM_ACCUMULATE ((pc.p.flags & CONV_FLAG_ACCUMULATE) != 0)
 uint gemm_c_index(uint m, GemmCol c) { return m * GEMM_N + c.n; }
 float gemm_finish(uint m, float acc, float previous) { return previous + acc; }
 

@@ -11,7 +11,7 @@
 //   uint gemm_c_index(uint m, GemmCol c);   where C(m, n) goes in binding GEMM_C_BINDING
 //   float gemm_finish(uint m, float acc, float previous);  the value stored (bias, activation)
 //   GEMM_ACCUMULATE                         true: previous = the value in C, else 0
-// then calls gemm_main().
+// (conv_epilogue.glsl), then calls gemm_main().
 //
 // The lanes variant steps k with gemm_k_next rather than calling gemm_k: lavapipe runs
 // even a uniform integer division once per lane, and splitting k into channel, tap or
@@ -36,6 +36,9 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 // length GEMM_K and k range multiples of 4); 2 runs of 4 along m (GEMM_M a multiple of 4).
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
+// Every 8-column block of C is 8 aligned consecutive floats of each row (the launcher
+// knows from the layout).
+layout(constant_id = 7) const bool kGemmPacked = false;
 
 // A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
 float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
@@ -89,18 +92,16 @@ void gemm_share8(float v, out float b[8]) {
   for (uint j = 0; j < 8; ++j) b[j] = subgroupShuffle(v, j);
 }
 
-// Stores an 8 x 8 block of C at rows m0.., columns n0..: vec4s where the 8 columns
-// of a row are 8 aligned consecutive floats.
+// Stores an 8 x 8 block of C at rows m0.., columns n0..: vec4s where every block is packed
+// (kGemmPacked), else float by float; not both, as a run-time choice would (conv_epilogue.glsl).
 void gemm_store8(uint m0, uint n0, float acc[8][8]) {
   GemmCol c[8];
   for (uint j = 0; j < 8; ++j) c[j] = gemm_col(n0 + j);
-  const uint base = gemm_c_index(0, c[0]);
-  bool packed = base % 4 == 0 && (gemm_c_index(1, c[0]) - base) % 4 == 0;
-  for (uint j = 0; j < 8; ++j) packed = packed && gemm_col_valid(c[j]) && gemm_c_index(0, c[j]) == base + j;
   for (uint i = 0; i < 8; ++i) {
     const uint m = m0 + i;
     if (m >= GEMM_M) break;
-    if (packed) {
+    if (kGemmPacked) {
+      if (!gemm_col_valid(c[0])) break;  // a wide tile's second block past N
       const uint q = gemm_c_index(m, c[0]) / 4;
       for (uint h = 0; h < 2; ++h) {
         const vec4 previous = GEMM_ACCUMULATE ? gemm_c4[q + h] : vec4(0.0);

@@ -1,0 +1,47 @@
+#include "nn/channels_last.h"
+
+#include "nn/launch.h"
+#include "ptn_nn_shaders.h"
+#include "runtime/error.h"
+#include "shaders/channels_last.h"
+
+namespace ptn::nn {
+
+void channels_last(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::uint64_t positions, rt::BufferView x,
+                   rt::BufferView y, std::string name) {
+  const char* op = "channels_last";
+  const std::uint64_t count = std::uint64_t{batch} * channels * positions;
+  if (count == 0) throw rt::Error(std::string(op) + ": batch, channels and positions must be positive");
+  // The shader's 32-bit indices.
+  if (count >= (1ull << 31))
+    throw rt::Error(std::string(op) + ": " + std::to_string(count) + " elements, at most 2^31 - 1 supported");
+  check_floats(op, "x", x, count);
+  check_floats(op, "y", y, count);
+  const std::uint64_t bytes = count * sizeof(float);
+  if (x.buffer == y.buffer && x.offset < y.offset + bytes && y.offset < x.offset + bytes)
+    throw rt::Error(std::string(op) + ": x and y overlap");
+  rt::Context& ctx = g.context();
+  const rt::BufferView xv{x.buffer, x.offset, bytes}, yv{y.buffer, y.offset, bytes};
+  const bool wide = channels % 4 == 0 && y.offset % 16 == 0;
+  rt::KernelSpec spec = elementwise_spec(ctx);
+  spec.constants = {{3, wide ? 1u : 0u}};
+  const bool texel = ctx.info().type == "CPU" && rt::fits_texel_view(ctx.limits(), xv);
+  const rt::Kernel& k = ctx.kernel(texel ? shaders::channels_last_texel : shaders::channels_last, spec);
+  const std::uint64_t wg = spec.workgroup[0];
+  const std::array<std::uint32_t, 3> groups{static_cast<std::uint32_t>((positions + wg - 1) / wg),
+                                            wide ? channels / 4 : channels, batch};
+  const shader::ChannelsLastPush push{channels, static_cast<std::uint32_t>(positions)};
+  g.dispatch(k, groups, {rt::in(xv), rt::out(yv)}, push, {0, 2.0 * double(bytes)}, std::move(name));
+}
+
+std::vector<double> channels_last_reference(std::span<const double> x, std::uint32_t batch, std::uint32_t channels,
+                                            std::uint64_t positions) {
+  std::vector<double> y(x.size());
+  for (std::uint64_t b = 0; b < batch; ++b)
+    for (std::uint64_t c = 0; c < channels; ++c)
+      for (std::uint64_t s = 0; s < positions; ++s)
+        y[(b * positions + s) * channels + c] = x[(b * channels + c) * positions + s];
+  return y;
+}
+
+}  // namespace ptn::nn
