@@ -288,21 +288,16 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   if (most_invocations >= kExactDivisions)
     throw rt::Error(name + ": col2im would need " + std::to_string(most_invocations) +
                     " invocations per object; fewer than 2^21 are supported");
-  std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
+  const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
       std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / most_invocations), 1,
       geo.batch));
-  // The columns' rows: a piece's objects x positions, padded to whole 8-column blocks, so
-  // that the GEMM stores vec4s only (kGemmPacked); the padding is never read.
-  const auto row_floats = [&](std::uint64_t objects) { return (objects * geo.small_size() + 7) / 8 * 8; };
-  while (per_piece > 1 && m * row_floats(per_piece) * sizeof(float) > ctx.limits().max_storage_buffer_range)
-    --per_piece;
-  const std::uint64_t col_n = row_floats(per_piece);
-  if (double(m) * double(col_n) >= 4294967296.0)
-    throw rt::Error(name + ": column buffer too large for 32-bit indexing");
+  // The columns' rows are the pieces' objects x positions long.
+  const std::uint64_t last_piece = geo.batch % per_piece == 0 ? per_piece : geo.batch % per_piece;
   Epilogue columns;
-  columns.packed = true;
+  columns.packed = per_piece * geo.small_size() % 8 == 0 && last_piece * geo.small_size() % 8 == 0;
   const rt::Kernel& gemm = gemm_kernel(columns);
-  const rt::BufferView col = g.scratch(m * col_n * sizeof(float), name + " columns");
+  // Whole rgba32f texels, for the rows variant.
+  const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
   const bool has_bias = bias.buffer != nullptr;
   const auto [col2im, rows] = col2im_kernel(ctx, v, geo, col, {o.accumulate, has_bias, o.activation});
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
@@ -313,13 +308,11 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
     col_options.accumulate = false;
     shader::ConvPush push = push_of(piece, col_options, 0);
     push.batch_begin = first;
-    push.col_n = static_cast<std::uint32_t>(col_n);
     dispatch_gemm(g, gemm, v, m, piece.batch * geo.small_size(), geo.small_c,
                   {rt::in(weight), rt::in(small), rt::out(col)}, push,
                   {2.0 * piece.macs(), double(weight.size + small.size + col.size)}, part + " gemm");
     push = push_of(piece, o, has_bias ? CONV_FLAG_BIAS : 0u);
     push.batch_begin = first;
-    push.col_n = static_cast<std::uint32_t>(col_n);
     const std::uint64_t elements = std::uint64_t{piece.batch} * geo.large_c * geo.large_size();
     g.dispatch(col2im, col2im.groups_for({piece.batch * object_invocations(rows), 1, 1}),
                {rt::in(col), rt::in(has_bias ? bias : col), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},

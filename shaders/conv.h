@@ -25,7 +25,6 @@ struct ConvPush {
   uint k_count;      // this dispatch adds (lavapipe caps loops at 65535 iterations)
   uint n_tiles;      // GEMM lanes variant: 8-column tiles per workgroup
   uint batch_begin;  // conv_col and conv_col2im: the objects [batch_begin, batch_begin + batch)
-  uint col_n;        // conv_col and conv_col2im: floats in a row of the column buffer, >= batch x positions
 };
 PTN_SHADER_NAMESPACE_END
 

@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #extension GL_KHR_shader_subgroup_shuffle : require
-// col[(lc, tap)][(b, s)] = sum_sc W[sc][lc][tap] * small[b][sc][s] (rows col_n long): the first half of
+// col[(lc, tap)][(b, s)] = sum_sc W[sc][lc][tap] * small[b][sc][s]: the first half of
 // conv2d backward-data and conv_transpose3d forward (conv_col2im sums the taps).
 // With CONV_FLAG_DIRECT (1x1x1 kernel, stride 1, no pad) it writes large[b][lc][s].
 #include "kernel.glsl"
@@ -45,7 +45,7 @@ float gemm_b(GemmK k, GemmCol c) { return c.valid ? PTN_READ(small, c.small_base
 // The column buffer (or, direct, the large tensor), binding 2.
 #define GEMM_C_BINDING 2
 uint gemm_c_index(uint m, GemmCol c) {
-  return (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * pc.p.col_n + c.n;
+  return (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
 }
 float gemm_finish(uint m, float acc, float previous) { return previous + acc; }
 

@@ -22,7 +22,7 @@ layout(binding = 1) readonly buffer Bias { float bias[]; };
 layout(binding = 2) buffer Out { float large[]; };
 
 void main() {
-  const uint S = conv_small_size(), T = conv_taps(), N = pc.p.col_n;  // N: a column row
+  const uint S = conv_small_size(), T = conv_taps(), N = pc.p.batch * S;
   const uint per_residue = conv_div(pc.p.large_w + pc.p.s_w - 1, pc.p.s_w);
   const uint padded = (per_residue + 7u) & ~7u;  // invocations per row and residue
   const uint e = PTN_GLOBAL_ID.x;

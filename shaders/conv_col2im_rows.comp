@@ -27,7 +27,7 @@ layout(constant_id = 7) const int kPW = 0;
 const int kTexels = PTN_RUN_TEXELS(kSmallW);
 
 void main() {
-  const uint S = conv_small_size(), T = conv_taps(), N = pc.p.col_n;  // N: a column row
+  const uint S = conv_small_size(), T = conv_taps(), N = pc.p.batch * S;
   const uint e = PTN_GLOBAL_ID.x;
   const uint rows = pc.p.batch * pc.p.large_d * pc.p.large_h;
   const uint row = conv_div(e, pc.p.large_c), lc = e - row * pc.p.large_c;
