@@ -45,11 +45,10 @@ bool split_sum(const rt::Context& ctx, GemmVariant v, std::uint64_t k) { return 
 
 // What a launch does to its sums before it stores them (shaders/conv_epilogue.glsl):
 // accumulate into its output (requested, or a split sum's later parts), add a bias,
-// activate. For the GEMM kernels, also whether every 8-column block of C is packed.
+// activate.
 struct Epilogue {
   bool accumulates = false, bias = false;
   Activation activation = Activation::None;
-  bool packed = false;
 };
 
 void add_epilogue_constants(rt::KernelSpec& spec, const Epilogue& e) {
@@ -71,7 +70,6 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
         {3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
     spec.shared_memory = 2 * sizeof(float);
   }
-  spec.constants.push_back({7, e.packed ? 1u : 0u});
   Epilogue parts = e;
   parts.accumulates = e.accumulates || split_sum(ctx, v, k);
   add_epilogue_constants(spec, parts);
@@ -235,7 +233,7 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
       gemm_code(g.context(), v, layout, {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
                 weight, large),
       gemm_spec(g.context(), v, layout, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
-                {o.accumulate, bias.buffer != nullptr, o.activation, geo.small_size() % 8 == 0}));
+                {o.accumulate, bias.buffer != nullptr, o.activation}));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
   dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
@@ -252,20 +250,15 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 ? kAAlongM : kAScalar;
   const std::uint64_t m = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
   const GemmVariant v = resolve_variant(ctx, o.variant, m);
-  const auto gemm_kernel = [&](const Epilogue& e) -> const rt::Kernel& {
-    return ctx.kernel(gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4},
-                                weight, small),
-                      gemm_spec(ctx, v, layout, n, geo.small_c, e));
-  };
   const std::string name = name_or(o, "conv_scatter");
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
                       geo.small == geo.large && bias.buffer == nullptr && o.activation == Activation::None;
+  // Only the direct GEMM may add to its output; the columns are written afresh.
+  const rt::Kernel& gemm = ctx.kernel(
+      gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small),
+      gemm_spec(ctx, v, layout, n, geo.small_c, {direct && o.accumulate}));
   if (direct) {
-    Epilogue e;
-    e.accumulates = o.accumulate;
-    e.packed = geo.small_size() % 8 == 0;
-    const rt::Kernel& gemm = gemm_kernel(e);
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                   push_of(geo, o, CONV_FLAG_DIRECT),
@@ -291,11 +284,6 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
       std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / most_invocations), 1,
       geo.batch));
-  // The columns' rows are the pieces' objects x positions long.
-  const std::uint64_t last_piece = geo.batch % per_piece == 0 ? per_piece : geo.batch % per_piece;
-  Epilogue columns;
-  columns.packed = per_piece * geo.small_size() % 8 == 0 && last_piece * geo.small_size() % 8 == 0;
-  const rt::Kernel& gemm = gemm_kernel(columns);
   // Whole rgba32f texels, for the rows variant.
   const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
   const bool has_bias = bias.buffer != nullptr;
@@ -331,7 +319,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   const std::uint64_t S = geo.small_size();
   ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
   // Otherwise the lanes variant reads a channels-last copy along m, 4 rows a texel
-  // (deconv1's and deconv3's weight gradients 1.4x faster, docs/benchmarks.md).
+  // (deconv1's and deconv3's weight gradients 1.4-1.6x faster, docs/kernels.md).
   const std::uint64_t small_bytes = std::uint64_t{geo.batch} * geo.small_c * S * sizeof(float);
   std::uint32_t flags = 0;
   if (v == GemmVariant::Lanes && layout == kAScalar && geo.small_c % 4 == 0 &&
@@ -346,8 +334,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
       gemm_code(ctx, v, layout,
                 {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4}, small,
                 large),
-      gemm_spec(ctx, v, layout, geo.large_c * geo.taps(), geo.batch * S,
-                {o.accumulate, false, Activation::None, geo.large_c * geo.taps() % 8 == 0}));
+      gemm_spec(ctx, v, layout, geo.large_c * geo.taps(), geo.batch * S, {o.accumulate}));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, flags),
                 {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name);

@@ -36,15 +36,11 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 // length GEMM_K and k range multiples of 4); 2 runs of 4 along m (GEMM_M a multiple of 4).
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
-// Every 8-column block of C is 8 aligned consecutive floats of each row (the launcher
-// knows from the layout).
-layout(constant_id = 7) const bool kGemmPacked = false;
 
 // A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
 float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
 vec4 gemm_a_load4(uint i) { return PTN_READ_A4(GEMM_A, i / 4); }
 layout(binding = GEMM_C_BINDING) buffer GemmC { float gemm_c[]; };
-layout(binding = GEMM_C_BINDING) buffer GemmC4 { vec4 gemm_c4[]; };
 
 void gemm_store(uint m, GemmCol c, float acc) {
   const uint i = gemm_c_index(m, c);
@@ -92,27 +88,18 @@ void gemm_share8(float v, out float b[8]) {
   for (uint j = 0; j < 8; ++j) b[j] = subgroupShuffle(v, j);
 }
 
-// Stores an 8 x 8 block of C at rows m0.., columns n0..: vec4s where every block is packed
-// (kGemmPacked), else float by float; not both, as a run-time choice would (conv_epilogue.glsl).
+// Stores an 8 x 8 block of C at rows m0.., columns n0.., float by float. Not as vec4s where
+// a block's columns are contiguous: on lavapipe those were no faster (deconv2's
+// backward-data 10 % slower), and choosing between the two at run time costs both
+// (conv_epilogue.glsl; docs/benchmarks-history.md, twelfth round).
 void gemm_store8(uint m0, uint n0, float acc[8][8]) {
   GemmCol c[8];
   for (uint j = 0; j < 8; ++j) c[j] = gemm_col(n0 + j);
   for (uint i = 0; i < 8; ++i) {
     const uint m = m0 + i;
     if (m >= GEMM_M) break;
-    if (kGemmPacked) {
-      if (!gemm_col_valid(c[0])) break;  // a wide tile's second block past N
-      const uint q = gemm_c_index(m, c[0]) / 4;
-      for (uint h = 0; h < 2; ++h) {
-        const vec4 previous = GEMM_ACCUMULATE ? gemm_c4[q + h] : vec4(0.0);
-        vec4 v;
-        for (uint e = 0; e < 4; ++e) v[e] = gemm_finish(m, acc[i][4 * h + e], previous[e]);
-        gemm_c4[q + h] = v;
-      }
-    } else {
-      for (uint j = 0; j < 8; ++j)
-        if (gemm_col_valid(c[j])) gemm_store(m, c[j], acc[i][j]);
-    }
+    for (uint j = 0; j < 8; ++j)
+      if (gemm_col_valid(c[j])) gemm_store(m, c[j], acc[i][j]);
   }
 }
 
