@@ -319,7 +319,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   const std::uint64_t S = geo.small_size();
   ALayout layout = S % 4 == 0 ? kAAlongK : (S == 1 && geo.small_c % 4 == 0) ? kAAlongM : kAScalar;
   // Otherwise the lanes variant reads a channels-last copy along m, 4 rows a texel
-  // (deconv1's and deconv3's weight gradients 1.4-1.6x faster, docs/kernels.md).
+  // (deconv1's and deconv3's weight gradients 1.5x faster, docs/kernels.md).
   const std::uint64_t small_bytes = std::uint64_t{geo.batch} * geo.small_c * S * sizeof(float);
   std::uint32_t flags = 0;
   if (v == GemmVariant::Lanes && layout == kAScalar && geo.small_c % 4 == 0 &&

@@ -1,9 +1,8 @@
 // What the convolution kernels do to a sum before they store it (the GEMM kernels and
 // col2im), with specialization constants the launcher sets for all parts of a launch
-// (nn/conv_gemm.cpp): what a launch never needs folds away at pipeline creation. lavapipe
-// runs both sides of every branch, and the loads of C and the activations of the side not
-// taken cost deconv2's forward GEMM a sixth of its time (docs/benchmarks-history.md,
-// twelfth round). Include after conv_common.glsl.
+// (nn/conv_gemm.cpp): what a launch never needs folds away at pipeline creation, where a
+// run-time choice would cost lavapipe both sides, since it runs every branch with the
+// lanes masked (docs/benchmarks-history.md, twelfth round). Include after conv_common.glsl.
 //   kConvAccumulates  some part adds to its output (CONV_FLAG_ACCUMULATE says which)
 //   kConvBias         some part adds a bias (CONV_FLAG_BIAS says which)
 //   kConvActivation   the activation the last part applies (pc.p.activation says which)
