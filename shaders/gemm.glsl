@@ -90,7 +90,7 @@ void gemm_share8(float v, out float b[8]) {
 
 // Stores an 8 x 8 block of C at rows m0.., columns n0.., float by float. Not as vec4s where
 // a block's columns are contiguous: on lavapipe those were no faster (deconv2's
-// backward-data 10 % slower), and choosing between the two at run time costs both
+// backward-data 11-16 % slower), and choosing between the two at run time costs both
 // (conv_epilogue.glsl; docs/benchmarks-history.md, twelfth round).
 void gemm_store8(uint m0, uint n0, float acc[8][8]) {
   GemmCol c[8];
