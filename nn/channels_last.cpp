@@ -18,10 +18,9 @@ void channels_last(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, st
   check_floats(op, "x", x, count);
   check_floats(op, "y", y, count);
   const std::uint64_t bytes = count * sizeof(float);
-  if (x.buffer == y.buffer && x.offset < y.offset + bytes && y.offset < x.offset + bytes)
-    throw rt::Error(std::string(op) + ": x and y overlap");
-  rt::Context& ctx = g.context();
   const rt::BufferView xv{x.buffer, x.offset, bytes}, yv{y.buffer, y.offset, bytes};
+  check_no_overlap(op, "x", xv, "y", yv);
+  rt::Context& ctx = g.context();
   const bool wide = channels % 4 == 0 && y.offset % 16 == 0;
   rt::KernelSpec spec = elementwise_spec(ctx);
   spec.constants = {{3, wide ? 1u : 0u}};

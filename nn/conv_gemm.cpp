@@ -86,11 +86,16 @@ struct GemmBuilds {
 // The build to run: the CPU variants read their inputs as texel buffers where they fit,
 // lanes A 4 floats a texel where it is read in runs of 4 (lavapipe loads texels without
 // its loop over the lanes: 1.2-2x), the tiled variant as storage buffers.
+// Whether the lanes variant can read A as rgba32f texels (where its layout has runs of 4).
+bool lanes_reads_a4(const rt::Limits& l, GemmVariant v, rt::BufferView a, rt::BufferView b) {
+  return v == GemmVariant::Lanes && rt::fits_texel_view(l, b) && rt::fits_texel_view(l, a, 4);
+}
+
 const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout layout, const GemmBuilds& builds,
                                 rt::BufferView a, rt::BufferView b) {
   const rt::Limits& l = ctx.limits();
   if (v == GemmVariant::Tiled || !rt::fits_texel_view(l, b)) return builds.storage;
-  if (v == GemmVariant::Lanes && layout != kAScalar && rt::fits_texel_view(l, a, 4)) return builds.texel4;
+  if (layout != kAScalar && lanes_reads_a4(l, v, a, b)) return builds.texel4;
   return rt::fits_texel_view(l, a) ? builds.texel : builds.storage;
 }
 
@@ -322,8 +327,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
   // (deconv1's and deconv3's weight gradients 1.5x faster, docs/kernels.md).
   const std::uint64_t small_bytes = std::uint64_t{geo.batch} * geo.small_c * S * sizeof(float);
   std::uint32_t flags = 0;
-  if (v == GemmVariant::Lanes && layout == kAScalar && geo.small_c % 4 == 0 &&
-      rt::fits_texel_view(ctx.limits(), {nullptr, 0, small_bytes}, 4) && rt::fits_texel_view(ctx.limits(), large)) {
+  if (layout == kAScalar && geo.small_c % 4 == 0 && lanes_reads_a4(ctx.limits(), v, {nullptr, 0, small_bytes}, large)) {
     const rt::BufferView copy = g.scratch(small_bytes, name + " channels last");
     channels_last(g, geo.batch, geo.small_c, S, small, copy, name + " channels last");
     small = copy;

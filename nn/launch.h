@@ -29,12 +29,15 @@ inline bool in_place_or_disjoint(const rt::BufferView& a, const rt::BufferView& 
 // The tensor's bytes of its view, for binding exactly what a kernel touches.
 inline rt::BufferView exact_view(const TensorView& t) { return {t.view.buffer, t.view.offset, t.bytes()}; }
 
-// Throws unless a and b lie apart.
+// Throws unless the views' bytes lie apart.
+inline void check_no_overlap(const char* op, const char* a_arg, const rt::BufferView& a, const char* b_arg,
+                             const rt::BufferView& b) {
+  if (a.buffer == b.buffer && a.offset < b.offset + b.size && b.offset < a.offset + a.size)
+    throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
+}
 inline void check_no_overlap(const char* op, const char* a_arg, const TensorView& a, const char* b_arg,
                              const TensorView& b) {
-  if (a.view.buffer == b.view.buffer && a.view.offset < b.view.offset + b.bytes() &&
-      b.view.offset < a.view.offset + a.bytes())
-    throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
+  check_no_overlap(op, a_arg, exact_view(a), b_arg, exact_view(b));
 }
 
 // Throws unless `trips` loop iterations per invocation stay within the device's limit.
