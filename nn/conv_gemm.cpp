@@ -233,18 +233,32 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   check_geometry("conv_gather", geo);
   const GemmVariant v = resolve_variant(g.context(), o.variant, geo.small_c);
   // A = weight [small_c][large_c * taps], contiguous along k (flipped: backwards).
-  const ALayout layout = (geo.large_c * geo.taps()) % 4 == 0 && !o.flip ? kAAlongK : kAScalar;
+  const std::uint64_t K = geo.large_c * geo.taps(), n = geo.batch * geo.small_size();
+  const ALayout layout = K % 4 == 0 && !o.flip ? kAAlongK : kAScalar;
+  const std::string name = name_or(o, "conv_gather");
+  rt::BufferView a = weight;
+  std::uint32_t flags = 0;
+  // The lanes variant reads the same k of 8 x lanes rows at once: rows a multiple of 4 KiB
+  // apart fall in one cache set and evict each other (deconv1's backward-data, rows of 64
+  // KiB: 1.2x slower than with 255 channels). Where A is read by more than one column
+  // tile, a copy with longer rows costs less than it saves (docs/kernels.md).
+  const std::uint64_t row_bytes = K * sizeof(float), padded_bytes = (K + CONV_A_PAD) * sizeof(float);
+  if (layout == kAAlongK && row_bytes % 4096 == 0 && n > 16 &&
+      lanes_reads_a4(g.context().limits(), v, {nullptr, 0, geo.small_c * padded_bytes}, large)) {
+    a = g.scratch(geo.small_c * padded_bytes, name + " padded weight");
+    g.copy_rows(weight, row_bytes, a, padded_bytes, geo.small_c, row_bytes, name + " padded weight");
+    flags = CONV_FLAG_PADDED_A;
+  }
   const rt::Kernel& k = g.context().kernel(
       gemm_code(g.context(), v, layout, {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
-                weight, large),
-      gemm_spec(g.context(), v, layout, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
-                {o.accumulate, bias.buffer != nullptr, o.activation}));
+                a, large),
+      gemm_spec(g.context(), v, layout, n, K, {o.accumulate, bias.buffer != nullptr, o.activation}));
   const bool has_bias = bias.buffer != nullptr;
-  const auto push = push_of(geo, o, (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
-  dispatch_gemm(g, k, v, geo.small_c, geo.batch * geo.small_size(), geo.large_c * geo.taps(),
-                {rt::in(weight), rt::in(large), rt::in(has_bias ? bias : weight),
-                 o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
-                push, {2.0 * geo.macs(), double(weight.size + large.size + out_small.size)}, name_or(o, "conv_gather"));
+  const auto push = push_of(geo, o, flags | (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
+  dispatch_gemm(
+      g, k, v, geo.small_c, n, K,
+      {rt::in(a), rt::in(large), rt::in(has_bias ? bias : a), o.accumulate ? rt::inout(out_small) : rt::out(out_small)},
+      push, {2.0 * geo.macs(), double(weight.size + large.size + out_small.size)}, name);
 }
 
 void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, rt::BufferView small,

@@ -132,12 +132,29 @@ BufferView Graph::scratch(VkDeviceSize bytes, std::string name) {
 }
 
 void Graph::copy(BufferView src, BufferView dst, std::string name) {
-  check_not_recorded();
   if (!src.buffer || !dst.buffer || src.size != dst.size)
     throw Error("copy '" + name + "': source and destination must be views of the same size");
+  copy_rows(src, src.size, dst, dst.size, 1, src.size, std::move(name));
+}
+
+void Graph::copy_rows(BufferView src, VkDeviceSize src_stride, BufferView dst, VkDeviceSize dst_stride,
+                      std::uint64_t rows, VkDeviceSize row_bytes, std::string name) {
+  check_not_recorded();
+  const auto covers = [&](const BufferView& v, VkDeviceSize stride) {
+    return v.buffer && stride >= row_bytes && (rows - 1) * stride + row_bytes <= v.size;
+  };
+  if (rows == 0 || row_bytes == 0 || !covers(src, src_stride) || !covers(dst, dst_stride))
+    throw Error("copy '" + name + "': " + std::to_string(rows) + " rows of " + std::to_string(row_bytes) +
+                " bytes at strides " + std::to_string(src_stride) + " and " + std::to_string(dst_stride) +
+                " do not fit views of " + std::to_string(src.size) + " and " + std::to_string(dst.size) + " bytes");
+  // vkCmdCopyBuffer's regions must not overlap.
+  if (src.buffer == dst.buffer && src.offset < dst.offset + dst.size && dst.offset < src.offset + src.size)
+    throw Error("copy '" + name + "': source and destination overlap");
   Node n{Kind::Copy, std::move(name)};
   n.args = {in(src), out(dst)};
-  n.work.bytes = 2.0 * static_cast<double>(src.size);
+  for (std::uint64_t r = 0; r < rows; ++r)
+    n.regions.push_back({src.offset + r * src_stride, dst.offset + r * dst_stride, row_bytes});
+  n.work.bytes = 2.0 * static_cast<double>(rows * row_bytes);
   nodes_.push_back(std::move(n));
 }
 
@@ -295,10 +312,8 @@ void Graph::record() {
 void Graph::record_node(VkCommandBuffer cmd, const Node& n, VkDescriptorSet set) {
   switch (n.kind) {
     case Kind::Copy: {
-      const BufferView& s = n.args[0].view;
-      const BufferView& t = n.args[1].view;
-      const VkBufferCopy region{s.offset, t.offset, s.size};
-      vkCmdCopyBuffer(cmd, s.buffer->handle(), t.buffer->handle(), 1, &region);
+      vkCmdCopyBuffer(cmd, n.args[0].view.buffer->handle(), n.args[1].view.buffer->handle(),
+                      static_cast<std::uint32_t>(n.regions.size()), n.regions.data());
       return;
     }
     case Kind::Fill: {

@@ -76,6 +76,10 @@ class Graph {
   BufferView scratch(VkDeviceSize bytes, std::string name);
   // Copies src to dst (same size), as in an upload from a staging buffer.
   void copy(BufferView src, BufferView dst, std::string name = "copy");
+  // Copies `rows` rows of `row_bytes`, row r from src.offset + r * src_stride to
+  // dst.offset + r * dst_stride: a matrix laid out anew (its rows padded) at copy speed.
+  void copy_rows(BufferView src, VkDeviceSize src_stride, BufferView dst, VkDeviceSize dst_stride, std::uint64_t rows,
+                 VkDeviceSize row_bytes, std::string name = "copy rows");
   // Sets every 32-bit word of dst (size a multiple of 4) to `word`.
   void fill(BufferView dst, std::uint32_t word, std::string name = "fill");
 
@@ -110,6 +114,7 @@ class Graph {
     std::vector<Arg> args;
     std::vector<std::uint8_t> push;
     std::uint32_t fill_word = 0;
+    std::vector<VkBufferCopy> regions;  // Kind::Copy
     Work work;
   };
 

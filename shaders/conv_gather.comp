@@ -52,7 +52,10 @@ void gemm_k_next(inout GemmK q) {
 }
 
 #define GEMM_A weight
-#define GEMM_A_ROW_STRIDE (conv_flip() ? conv_taps() : GEMM_K)
+// CONV_FLAG_PADDED_A: a copy with each row a cache line longer, where rows a multiple of
+// 4 KiB apart would map the 8 x lanes rows a step reads to one cache set (nn/conv_gemm.cpp).
+#define GEMM_A_ROW_STRIDE \
+  (conv_flip() ? conv_taps() : (pc.p.flags & CONV_FLAG_PADDED_A) != 0 ? GEMM_K + CONV_A_PAD : GEMM_K)
 uint gemm_a_at(GemmK q) { return q.a_at; }
 
 float gemm_b(GemmK k, GemmCol c) {

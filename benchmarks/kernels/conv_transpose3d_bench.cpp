@@ -38,6 +38,22 @@ void BM_conv_transpose3d(benchmark::State& state, Direction dir) {
   bench::run_timed(state, g, dir == kCol2im ? "col2im" : "");
 }
 
+// deconv1's backward-data with 255, 256 and 257 output channels: the weight's rows are
+// channels x 64 floats, so 256 puts them 64 KiB apart (nn/conv_gemm.cpp pads a copy).
+void BM_conv_transpose3d_channels(benchmark::State& state) {
+  rt::Context& ctx = bench::context();
+  const auto c = static_cast<std::uint32_t>(state.range(0));
+  state.SetLabel("deconv1, " + std::to_string(c) + " channels");
+  const nn::Shape xs{6, 512, 3, 3, 3}, ws{512, c, 4, 4, 4};
+  const nn::ConvTranspose3dParams p;
+  nn::Tensor dx(ctx, xs, "dx"), w(ctx, ws, "w"), dy(ctx, nn::conv_transpose3d_output_shape(xs, ws, p), "dy");
+  ctx.upload(dy.buffer(), std::vector<float>(dy.numel(), 0.5f));
+  ctx.upload(w.buffer(), std::vector<float>(w.numel(), 0.01f));
+  rt::Graph g(ctx);
+  nn::conv_transpose3d_backward_data(g, dy, w, dx, p);
+  bench::run_timed(state, g);
+}
+
 // The bias gradient of each layer's output, dy [6, channels, positions].
 void BM_bias_grad(benchmark::State& state) {
   rt::Context& ctx = bench::context();
@@ -58,5 +74,6 @@ BENCHMARK_CAPTURE(BM_conv_transpose3d, backward_data, kBackwardData)->DenseRange
 BENCHMARK_CAPTURE(BM_conv_transpose3d, backward_weight, kBackwardWeight)->DenseRange(0, 2)->Apply(bench::repeated);
 BENCHMARK_CAPTURE(BM_conv_transpose3d, conv_col2im, kCol2im)->DenseRange(0, 2)->Apply(bench::repeated);
 BENCHMARK(BM_bias_grad)->DenseRange(0, 2)->Apply(bench::repeated);
+BENCHMARK(BM_conv_transpose3d_channels)->DenseRange(255, 257)->Apply(bench::repeated);
 
 }  // namespace

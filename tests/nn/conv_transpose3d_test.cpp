@@ -96,34 +96,38 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
 
 // The builds CPU devices run by default (col2im's rows variant, columns as rgba32f
 // texels; the weight gradient from a channels-last copy of x where its positions are no
-// multiple of 4) add the same terms in the same order as the storage builds they replace.
+// multiple of 4; the backward-data from a padded copy of the weight where its rows are a
+// multiple of 4 KiB, as in the first case) add the same terms in the same order as the
+// storage builds they replace.
 TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
   auto run = [&](const Case& c) {
     const nn::Shape ys = nn::conv_transpose3d_output_shape(c.x, c.w, c.p);
     const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
     const auto b = random_floats(c.w[1], 3), dy = random_floats(nn::numel(ys), 4);
     nn::Tensor tx(ctx(), c.x, "x"), tw(ctx(), c.w, "w"), tb(ctx(), {c.w[1]}, "b"), ty(ctx(), ys, "y");
-    nn::Tensor tdy(ctx(), ys, "dy"), tdw(ctx(), c.w, "dw");
+    nn::Tensor tdy(ctx(), ys, "dy"), tdx(ctx(), c.x, "dx"), tdw(ctx(), c.w, "dw");
     ctx().upload(tx.buffer(), x);
     ctx().upload(tw.buffer(), w);
     ctx().upload(tb.buffer(), b);
     ctx().upload(tdy.buffer(), dy);
     rt::Graph g(ctx());
     nn::conv_transpose3d_forward(g, tx, tw, tb, ty, c.p);
+    nn::conv_transpose3d_backward_data(g, tdy, tw, tdx, c.p);
     nn::conv_transpose3d_backward_weight(g, tx, tdy, tdw, {}, c.p);
     g.run();
-    return std::pair{ctx().download<float>(ty.buffer()), ctx().download<float>(tdw.buffer())};
+    return std::vector{ctx().download<float>(ty.buffer()), ctx().download<float>(tdx.buffer()),
+                       ctx().download<float>(tdw.buffer())};
   };
-  std::vector<std::pair<std::vector<float>, std::vector<float>>> results;
+  std::vector<std::vector<std::vector<float>>> results;
   for (const Case& c : cases()) results.push_back(run(c));
   lower_limits("texel_buffer_elements=1");
   for (std::size_t i = 0; i < results.size(); ++i) {
-    SCOPED_TRACE("case " + std::to_string(i));
-    const auto [y, dw] = run(cases()[i]);
-    ASSERT_EQ(results[i].first.size(), y.size());
-    EXPECT_EQ(std::memcmp(results[i].first.data(), y.data(), y.size() * sizeof(float)), 0);
-    ASSERT_EQ(results[i].second.size(), dw.size());
-    EXPECT_EQ(std::memcmp(results[i].second.data(), dw.data(), dw.size() * sizeof(float)), 0);
+    const auto storage = run(cases()[i]);
+    for (std::size_t t = 0; t < storage.size(); ++t) {
+      SCOPED_TRACE("case " + std::to_string(i) + ", y dx dw " + std::to_string(t));
+      ASSERT_EQ(results[i][t].size(), storage[t].size());
+      EXPECT_EQ(std::memcmp(results[i][t].data(), storage[t].data(), storage[t].size() * sizeof(float)), 0);
+    }
   }
 }
 

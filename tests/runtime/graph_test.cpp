@@ -105,6 +105,28 @@ TEST_F(GraphTest, TransferAndComputeNodesOrderCorrectly) {
   EXPECT_EQ(got, want);
 }
 
+// Rows laid out anew: 3 rows of 5 floats, 7 apart, into rows 9 apart; the gaps keep
+// what was there. Views that the rows overrun, or that overlap, are refused.
+TEST_F(GraphTest, CopyRowsMovesRowsBetweenStrides) {
+  std::vector<float> src(3 * 7), before(3 * 9, -1.0f);
+  for (std::size_t i = 0; i < src.size(); ++i) src[i] = float(i);
+  rt::Buffer a = floats(3 * 7, "a"), b = floats(3 * 9, "b");
+  ctx().upload(a, src);
+  ctx().upload(b, before);
+  rt::Graph g(ctx());
+  g.copy_rows(a, 7 * sizeof(float), b, 9 * sizeof(float), 3, 5 * sizeof(float));
+  g.run();
+  std::vector<float> want = before;
+  for (int r = 0; r < 3; ++r)
+    for (int i = 0; i < 5; ++i) want[r * 9 + i] = src[r * 7 + i];
+  EXPECT_EQ(ctx().download<float>(b), want);
+  rt::Graph bad(ctx());
+  EXPECT_THROW(bad.copy_rows(a, 7 * sizeof(float), b, 12 * sizeof(float), 3, 5 * sizeof(float)), rt::Error);
+  EXPECT_THROW(bad.copy_rows(a, 7 * sizeof(float), b, 4 * sizeof(float), 3, 5 * sizeof(float)), rt::Error);
+  EXPECT_THROW(bad.copy_rows(a.view(0, 40), 20, a.view(20, 40), 20, 2, 20), rt::Error);
+  EXPECT_THROW(bad.copy_rows(a, 4, b, 4, 0, 4), rt::Error);
+}
+
 // Without barriers a read-after-write is a hazard, and synchronization validation
 // says so: this is what lets the other tests fail on lavapipe, which runs
 // dispatches one after another whatever the barriers. (Validation layer 1.3.239
