@@ -99,6 +99,23 @@ const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout l
   return rt::fits_texel_view(l, a) ? builds.texel : builds.storage;
 }
 
+// The lanes variant reads A along k from 8 x lanes rows at once: rows a multiple of 4 KiB
+// apart fall in one cache set and evict each other (deconv1's backward-data, rows of 64
+// KiB: 1.2x slower than with 255 channels). Where A is read by more than one column tile,
+// a copy of its `rows` rows of `k` floats, each CONV_A_PAD floats longer, costs less than
+// it saves (docs/kernels.md).
+bool pads_rows(const rt::Context& ctx, GemmVariant v, std::uint64_t rows, std::uint64_t k, std::uint64_t n,
+               rt::BufferView b) {
+  const std::uint64_t padded_bytes = rows * (k + CONV_A_PAD) * sizeof(float);
+  return k * sizeof(float) % 4096 == 0 && n > 16 && lanes_reads_a4(ctx.limits(), v, {nullptr, 0, padded_bytes}, b);
+}
+rt::BufferView padded_rows(rt::Graph& g, rt::BufferView a, std::uint64_t rows, std::uint64_t k, std::string name) {
+  const std::uint64_t row_bytes = k * sizeof(float), padded_bytes = (k + CONV_A_PAD) * sizeof(float);
+  const rt::BufferView copy = g.scratch(rows * padded_bytes, name);
+  g.copy_rows(a, row_bytes, copy, padded_bytes, rows, row_bytes, std::move(name));
+  return copy;
+}
+
 // 8-column tiles per workgroup of the lanes variant: about 2048 k per workgroup, since
 // lavapipe's cost per workgroup swamps short sums (deconv2 forward, k = 256: 1.7x).
 std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
@@ -238,15 +255,8 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const std::string name = name_or(o, "conv_gather");
   rt::BufferView a = weight;
   std::uint32_t flags = 0;
-  // The lanes variant reads the same k of 8 x lanes rows at once: rows a multiple of 4 KiB
-  // apart fall in one cache set and evict each other (deconv1's backward-data, rows of 64
-  // KiB: 1.2x slower than with 255 channels). Where A is read by more than one column
-  // tile, a copy with longer rows costs less than it saves (docs/kernels.md).
-  const std::uint64_t row_bytes = K * sizeof(float), padded_bytes = (K + CONV_A_PAD) * sizeof(float);
-  if (layout == kAAlongK && row_bytes % 4096 == 0 && n > 16 &&
-      lanes_reads_a4(g.context().limits(), v, {nullptr, 0, geo.small_c * padded_bytes}, large)) {
-    a = g.scratch(geo.small_c * padded_bytes, name + " padded weight");
-    g.copy_rows(weight, row_bytes, a, padded_bytes, geo.small_c, row_bytes, name + " padded weight");
+  if (layout == kAAlongK && pads_rows(g.context(), v, geo.small_c, K, n, large)) {
+    a = padded_rows(g, weight, geo.small_c, K, name + " padded weight");
     flags = CONV_FLAG_PADDED_A;
   }
   const rt::Kernel& k = g.context().kernel(
@@ -347,6 +357,9 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
     small = copy;
     layout = kAAlongM;
     flags = CONV_FLAG_CHANNELS_LAST;
+  } else if (layout == kAAlongK && pads_rows(ctx, v, geo.batch * geo.small_c, S, geo.large_c * geo.taps(), large)) {
+    small = padded_rows(g, small, geo.batch * geo.small_c, S, name + " padded");
+    flags = CONV_FLAG_PADDED_A;
   }
   const rt::Kernel& k = ctx.kernel(
       gemm_code(ctx, v, layout,

@@ -33,7 +33,7 @@ PTN_SHADER_NAMESPACE_END
 #define CONV_FLAG_DIRECT 4u          // conv_col: 1x1x1 kernel, stride 1, no pad: write the large tensor directly
 #define CONV_FLAG_FLIP 8u            // conv_gather: weight [large_c][small_c][taps], taps reversed
 #define CONV_FLAG_CHANNELS_LAST 16u  // conv_weight_grad: small as [batch][positions][small_c]
-#define CONV_FLAG_PADDED_A 32u       // conv_gather: weight rows CONV_A_PAD floats longer than k
+#define CONV_FLAG_PADDED_A 32u       // conv_gather, conv_weight_grad: A's rows CONV_A_PAD floats longer
 #define CONV_A_PAD 16u
 
 #endif

@@ -36,10 +36,16 @@ bool gemm_col_valid(GemmCol c) { return c.valid; }
 // A(m, k) is small[k * small_c + m], 4 rows a texel.
 bool conv_channels_last() { return (pc.p.flags & CONV_FLAG_CHANNELS_LAST) != 0; }
 
+// With CONV_FLAG_PADDED_A each row (b, sc) of small is CONV_A_PAD floats longer than its
+// positions (nn/conv_gemm.cpp: rows a multiple of 4 KiB apart share a cache set).
+uint conv_small_row() {
+  return conv_small_size() + ((pc.p.flags & CONV_FLAG_PADDED_A) != 0 ? CONV_A_PAD : 0u);
+}
+
 GemmK gemm_k(uint k) {
   const uint S = conv_small_size(), b = k / S, s = k % S;
   const ivec3 position = ivec3(conv_unflatten(s, pc.p.small_h, pc.p.small_w));
-  const uint small_base = conv_channels_last() ? k * pc.p.small_c : b * pc.p.small_c * S + s;
+  const uint small_base = conv_channels_last() ? k * pc.p.small_c : b * pc.p.small_c * conv_small_row() + s;
   return GemmK(small_base, b * pc.p.large_c * conv_large_size(), position, conv_origin(position));
 }
 void gemm_k_next(inout GemmK q) {
@@ -47,14 +53,15 @@ void gemm_k_next(inout GemmK q) {
   // The position's w, h, d and then the batch, each carrying into the next.
   const bvec3 wrap = conv_step(q.position, ivec3(pc.p.small_d, pc.p.small_h, pc.p.small_w));
   if (wrap.x) {
-    if (!conv_channels_last()) q.small_base += (pc.p.small_c - 1) * conv_small_size();
+    const uint R = conv_small_row();
+    if (!conv_channels_last()) q.small_base += (pc.p.small_c - 1) * R + (R - conv_small_size());
     q.large_base += pc.p.large_c * conv_large_size();
   }
   q.origin = conv_origin(q.position);
 }
 
 #define GEMM_A small
-#define GEMM_A_ROW_STRIDE (conv_channels_last() ? 1u : conv_small_size())
+#define GEMM_A_ROW_STRIDE (conv_channels_last() ? 1u : conv_small_row())
 uint gemm_a_at(GemmK q) { return q.small_base; }
 
 float gemm_b(GemmK k, GemmCol c) {

@@ -104,6 +104,34 @@ TEST_F(Conv2dTest, MatchesReferenceWithColumns) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
 }
 
+// dy's rows 4 KiB apart (32 x 32 positions): the lanes weight gradient reads a copy with
+// longer rows (nn/conv_gemm.cpp), the same terms in the same order as the storage build.
+TEST_F(Conv2dTest, PaddedRowsGiveTheSameBits) {
+  const nn::Shape xs{2, 4, 32, 32}, ws{8, 4, 5, 5};
+  nn::Conv2dParams p = params(1, 1, 2, 2);
+  p.variant = nn::GemmVariant::Lanes;
+  const nn::Shape ys = nn::conv2d_output_shape(xs, ws, p);
+  const auto x = random_floats(nn::numel(xs), 10), dy = random_floats(nn::numel(ys), 11);
+  auto run = [&](bool want_copy) {
+    nn::Tensor tx(ctx(), xs, "x"), tdy(ctx(), ys, "dy"), tdw(ctx(), ws, "dw");
+    ctx().upload(tx.buffer(), x);
+    ctx().upload(tdy.buffer(), dy);
+    rt::Graph g(ctx());
+    nn::conv2d_backward_weight(g, tx, tdy, tdw, {}, p);
+    g.run();
+    bool copied = false;
+    for (const rt::NodeProfile& n : g.profile()) copied = copied || n.name.ends_with(" padded");
+    EXPECT_EQ(copied, want_copy);
+    return ctx().download<float>(tdw.buffer());
+  };
+  const auto padded = run(true);
+  EXPECT_LT(rel_l2(padded, nn::conv2d_backward_weight_reference(to_double(x), xs, to_double(dy), ws, p)), 1e-5);
+  lower_limits("texel_buffer_elements=1");
+  const auto storage = run(false);
+  ASSERT_EQ(padded.size(), storage.size());
+  EXPECT_EQ(std::memcmp(padded.data(), storage.data(), padded.size() * sizeof(float)), 0);
+}
+
 // The backward references are the gradients of the forward one: central differences
 // of L = sum(r * y) in double precision agree to 1e-7 relative.
 TEST(Conv2dReference, BackwardMatchesFiniteDifferences) {
