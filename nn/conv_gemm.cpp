@@ -101,13 +101,15 @@ const rt::ShaderCode& gemm_code(const rt::Context& ctx, GemmVariant v, ALayout l
 
 // The lanes variant reads A along k from 8 x lanes rows at once: rows a multiple of 4 KiB
 // apart fall in one cache set and evict each other (deconv1's backward-data, rows of 64
-// KiB: 1.2x slower than with 255 channels). Where A is read by more than one column tile,
-// a copy of its `rows` rows of `k` floats, each CONV_A_PAD floats longer, costs less than
-// it saves (docs/kernels.md).
+// KiB: 1.2x slower than with 255 channels). Where A is read by 8 column tiles or more, a
+// copy of its `rows` rows of `k` floats, each CONV_A_PAD floats longer, costs less than it
+// saves; for the 2 tiles of a linear layer at batch 32 it cost more (docs/kernels.md).
+constexpr std::uint64_t kPadFromColumns = 8 * 16;
 bool pads_rows(const rt::Context& ctx, GemmVariant v, std::uint64_t rows, std::uint64_t k, std::uint64_t n,
                rt::BufferView b) {
   const std::uint64_t padded_bytes = rows * (k + CONV_A_PAD) * sizeof(float);
-  return k * sizeof(float) % 4096 == 0 && n > 16 && lanes_reads_a4(ctx.limits(), v, {nullptr, 0, padded_bytes}, b);
+  return k * sizeof(float) % 4096 == 0 && n >= kPadFromColumns &&
+         lanes_reads_a4(ctx.limits(), v, {nullptr, 0, padded_bytes}, b);
 }
 rt::BufferView padded_rows(rt::Graph& g, rt::BufferView a, std::uint64_t rows, std::uint64_t k, std::string name) {
   const std::uint64_t row_bytes = k * sizeof(float), padded_bytes = (k + CONV_A_PAD) * sizeof(float);
