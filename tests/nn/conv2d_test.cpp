@@ -107,7 +107,7 @@ TEST_F(Conv2dTest, MatchesReferenceWithColumns) {
 // dy's rows 4 KiB apart (32 x 32 positions): the lanes weight gradient reads a copy with
 // longer rows (nn/conv_gemm.cpp), the same terms in the same order as the storage build.
 TEST_F(Conv2dTest, PaddedRowsGiveTheSameBits) {
-  const nn::Shape xs{2, 4, 32, 32}, ws{8, 4, 5, 5};
+  const nn::Shape xs{2, 8, 32, 32}, ws{8, 8, 5, 5};  // 200 columns of the weight gradient
   nn::Conv2dParams p = params(1, 1, 2, 2);
   p.variant = nn::GemmVariant::Lanes;
   const nn::Shape ys = nn::conv2d_output_shape(xs, ws, p);

@@ -28,7 +28,7 @@ nn::ConvTranspose3dParams params(nn::Dims3 stride, nn::Dims3 pad, nn::Dims3 out_
 std::vector<Case> cases() {
   using A = nn::Activation;
   return {
-      {{2, 64, 3, 3, 3}, {64, 32, 4, 4, 4}, params({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, A::Relu)},       // deconv1 3 -> 6
+      {{6, 64, 3, 3, 3}, {64, 32, 4, 4, 4}, params({1, 1, 1}, {0, 0, 0}, {0, 0, 0}, A::Relu)},       // deconv1 3 -> 6
       {{1, 32, 6, 6, 6}, {32, 24, 5, 5, 5}, params({2, 2, 2}, {0, 0, 0}, {0, 0, 0}, A::Relu)},       // deconv2 6 -> 15
       {{2, 24, 15, 15, 15}, {24, 1, 6, 6, 6}, params({2, 2, 2}, {1, 1, 1}, {0, 0, 0}, A::Sigmoid)},  // deconv3 -> 32
       {{2, 3, 2, 3, 4}, {3, 5, 3, 2, 3}, params({2, 1, 3}, {1, 0, 1}, {1, 0, 2})},
@@ -100,6 +100,8 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
 // multiple of 4 KiB, as in the first case) add the same terms in the same order as the
 // storage builds they replace.
 TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
+  const std::vector<Case> all = cases();
+  bool want_padded = true;  // the first case's backward-data (162 columns, rows of 8 KiB)
   auto run = [&](const Case& c) {
     const nn::Shape ys = nn::conv_transpose3d_output_shape(c.x, c.w, c.p);
     const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
@@ -115,14 +117,18 @@ TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
     nn::conv_transpose3d_backward_data(g, tdy, tw, tdx, c.p);
     nn::conv_transpose3d_backward_weight(g, tx, tdy, tdw, {}, c.p);
     g.run();
+    bool padded = false;
+    for (const rt::NodeProfile& n : g.profile()) padded = padded || n.name.ends_with(" padded weight");
+    EXPECT_EQ(padded, &c == &all.front() && want_padded);
     return std::vector{ctx().download<float>(ty.buffer()), ctx().download<float>(tdx.buffer()),
                        ctx().download<float>(tdw.buffer())};
   };
   std::vector<std::vector<std::vector<float>>> results;
-  for (const Case& c : cases()) results.push_back(run(c));
+  for (const Case& c : all) results.push_back(run(c));
+  want_padded = false;
   lower_limits("texel_buffer_elements=1");
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto storage = run(cases()[i]);
+    const auto storage = run(all[i]);
     for (std::size_t t = 0; t < storage.size(); ++t) {
       SCOPED_TRACE("case " + std::to_string(i) + ", y dx dw " + std::to_string(t));
       ASSERT_EQ(results[i][t].size(), storage[t].size());
