@@ -56,8 +56,14 @@ void add_epilogue_constants(rt::KernelSpec& spec, const Epilogue& e) {
                         {{8, e.accumulates ? 1u : 0u}, {9, e.bias ? 1u : 0u}, activation_constant(10, e.activation)});
 }
 
-rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t n, std::uint64_t k,
-                         const Epilogue& e) {
+// Groups of lanes of the lanes variant (kGemmGroups in gemm.glsl): 2 where M rows fill
+// no more than half of a subgroup's 8 x lanes (lanes of 8 or more each).
+std::uint32_t lane_groups(GemmVariant v, std::uint32_t lanes, std::uint64_t m) {
+  return v == GemmVariant::Lanes && lanes >= 16 && m <= 8 * (lanes / 2) ? 2 : 1;
+}
+
+rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t m, std::uint64_t n,
+                         std::uint64_t k, const Epilogue& e) {
   rt::KernelSpec spec;
   if (v == GemmVariant::Tiled) {
     spec.workgroup = {16, 16, 1};
@@ -65,9 +71,13 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
     spec.shared_memory = 2 * 1024 * sizeof(float);
   } else {
     const bool lanes = v == GemmVariant::Lanes;
-    spec.workgroup = {subgroup_workgroup(ctx), 1, 1};
-    spec.constants = {
-        {3, variant_constant(v)}, {4, 1}, {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u}};
+    const std::uint32_t size = subgroup_workgroup(ctx);
+    spec.workgroup = {size, 1, 1};
+    spec.constants = {{3, variant_constant(v)},
+                      {4, 1},
+                      {5, lanes ? layout : kAScalar},
+                      {6, lanes && wide(n) ? 1u : 0u},
+                      {7, lane_groups(v, size, m)}};
     spec.shared_memory = 2 * sizeof(float);
   }
   Epilogue parts = e;
@@ -128,11 +138,11 @@ std::uint32_t n_tiles(GemmVariant v, std::uint64_t k) {
 
 std::array<std::uint32_t, 3> gemm_groups(const rt::Kernel& k, GemmVariant v, std::uint64_t m, std::uint64_t n,
                                          std::uint32_t tiles) {
-  const std::uint64_t lanes = k.workgroup()[0];
-  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : v == GemmVariant::Columns ? 8 : 8 * lanes;
+  const std::uint32_t lanes = k.workgroup()[0], groups = lane_groups(v, lanes, m);
+  const std::uint64_t tm = v == GemmVariant::Tiled ? 64 : v == GemmVariant::Columns ? 8 : 8 * (lanes / groups);
   const std::uint64_t tn = v == GemmVariant::Tiled     ? 64
                            : v == GemmVariant::Columns ? 8 * lanes * tiles
-                                                       : (wide(n) ? 16ull : 8ull) * tiles;
+                                                       : (wide(n) ? 16ull : 8ull) * tiles * groups;
   const std::uint64_t gm = (m + tm - 1) / tm, gn = (n + tn - 1) / tn;
   if (gm > UINT32_MAX || gn > UINT32_MAX)
     throw rt::Error(k.name() + ": GEMM of " + std::to_string(m) + " x " + std::to_string(n) + " is too large");
@@ -264,7 +274,7 @@ void conv_gather(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, r
   const rt::Kernel& k = g.context().kernel(
       gemm_code(g.context(), v, layout, {shaders::conv_gather, shaders::conv_gather_texel, shaders::conv_gather_texel4},
                 a, large),
-      gemm_spec(g.context(), v, layout, n, K, {o.accumulate, bias.buffer != nullptr, o.activation}));
+      gemm_spec(g.context(), v, layout, geo.small_c, n, K, {o.accumulate, bias.buffer != nullptr, o.activation}));
   const bool has_bias = bias.buffer != nullptr;
   const auto push = push_of(geo, o, flags | (has_bias ? CONV_FLAG_BIAS : 0u) | (o.flip ? CONV_FLAG_FLIP : 0u));
   dispatch_gemm(
@@ -288,7 +298,7 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   // Only the direct GEMM may add to its output; the columns are written afresh.
   const rt::Kernel& gemm = ctx.kernel(
       gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small),
-      gemm_spec(ctx, v, layout, n, geo.small_c, {direct && o.accumulate}));
+      gemm_spec(ctx, v, layout, m, n, geo.small_c, {direct && o.accumulate}));
   if (direct) {
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
@@ -367,7 +377,7 @@ void conv_weight_grad(rt::Graph& g, const ConvGeometry& geo, rt::BufferView smal
       gemm_code(ctx, v, layout,
                 {shaders::conv_weight_grad, shaders::conv_weight_grad_texel, shaders::conv_weight_grad_texel4}, small,
                 large),
-      gemm_spec(ctx, v, layout, geo.large_c * geo.taps(), geo.batch * S, {o.accumulate}));
+      gemm_spec(ctx, v, layout, geo.small_c, geo.large_c * geo.taps(), geo.batch * S, {o.accumulate}));
   dispatch_gemm(g, k, v, geo.small_c, geo.large_c * geo.taps(), geo.batch * geo.small_size(),
                 {rt::in(small), rt::in(large), o.accumulate ? rt::inout(grad) : rt::out(grad)}, push_of(geo, o, flags),
                 {2.0 * geo.macs(), double(small.size + large.size + grad.size)}, name);

@@ -36,6 +36,10 @@ layout(constant_id = 4) const uint kGemmShared = 1;  // floats per shared tile: 
 // length GEMM_K and k range multiples of 4); 2 runs of 4 along m (GEMM_M a multiple of 4).
 layout(constant_id = 5) const uint kGemmALayout = 0;
 layout(constant_id = 6) const bool kGemmWide = false;
+// Lanes variant: the subgroup's lanes in this many groups, each with its own column tile
+// over the same rows: 2 where M fills no more than half of 8 x lanes rows (M = 64 at 16
+// lanes), which would otherwise leave half the lanes computing rows past M.
+layout(constant_id = 7) const uint kGemmGroups = 1;
 
 // A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
 float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
@@ -79,13 +83,26 @@ void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
   }
 }
 
-// B(k, n0 + j) for j < 8, uniform: lane j computes and loads its column's value
-// (so the index math runs once, vectorised across lanes), then every lane receives
-// all 8 by shuffles. Needs 8 lanes or more per subgroup. Not subgroupBroadcast:
-// lavapipe runs each one as a loop over the lanes for the first active one, 3x the
-// time of a shuffle (BM_ShareB), and they were the largest cost left in the GEMMs.
+// Lanes per group of the lanes variant (a multiple of 8), and this lane's group.
+uint gemm_group_lanes() { return gl_WorkGroupSize.x / kGemmGroups; }
+uint gemm_group() { return gl_LocalInvocationID.x / gemm_group_lanes(); }
+
+// B(k, n0 + j) for j < 8, uniform within a group: the group's lane j computes and loads
+// its column's value (so the index math runs once, vectorised across lanes), then every
+// lane of the group receives all 8 by shuffles. Needs 8 lanes or more per group. Not
+// subgroupBroadcast: lavapipe runs each one as a loop over the lanes for the first active
+// one, 3x the time of a shuffle (BM_ShareB), and they were the largest cost left in the
+// GEMMs. The shuffles' lanes are constants, one shuffle per group, and each lane selects
+// its group's: a lane index that differs between lanes would make lavapipe loop.
 void gemm_share8(float v, out float b[8]) {
-  for (uint j = 0; j < 8; ++j) b[j] = subgroupShuffle(v, j);
+  const uint group = gemm_group();
+  for (uint j = 0; j < 8; ++j) {
+    b[j] = subgroupShuffle(v, j);
+    for (uint g = 1; g < kGemmGroups; ++g) {
+      const float other = subgroupShuffle(v, g * gemm_group_lanes() + j);
+      b[j] = group == g ? other : b[j];
+    }
+  }
 }
 
 // Stores an 8 x 8 block of C at rows m0.., columns n0.., float by float. Not as vec4s where
@@ -148,9 +165,11 @@ void gemm_lanes_tile(uint m0, uint n0) {
 }
 
 void gemm_lanes() {
-  const uint m0 = PTN_GROUP_ID.x * (8 * gl_WorkGroupSize.x) + gl_LocalInvocationID.x * 8;
+  const uint lanes = gemm_group_lanes();
+  const uint m0 = PTN_GROUP_ID.x * (8 * lanes) + (gl_LocalInvocationID.x % lanes) * 8;
   for (uint t = 0; t < GEMM_N_TILES; ++t) {
-    const uint n0 = (PTN_GROUP_ID.y * GEMM_N_TILES + t) * (kGemmWide ? 16 : 8);
+    const uint tile = (PTN_GROUP_ID.y * GEMM_N_TILES + t) * kGemmGroups + gemm_group();
+    const uint n0 = tile * (kGemmWide ? 16 : 8);
     if (n0 >= GEMM_N) break;
     gemm_lanes_tile(m0, n0);
   }
