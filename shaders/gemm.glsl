@@ -20,8 +20,8 @@
 // Three variants, chosen by specialization constant from the device's type and M:
 // - kGemmVariant 0, "lanes" (CPU devices: lavapipe turns every non-uniform load
 //   into a per-lane loop): each lane owns 8 rows, the workgroup 8 columns (16 with
-//   kGemmWide), so B's loads and index math are uniform and every loaded A value feeds
-//   8 FMAs (16).
+//   kGemmWide; twice that in two groups of lanes with kGemmGroups), so B's loads and
+//   index math are uniform and every loaded A value feeds 8 FMAs (16).
 //   A is read 4 consecutive floats at a time where its layout allows (kGemmALayout).
 // - kGemmVariant 1, "tiled" (GPUs): 16x16 threads, 64x64 tiles staged through
 //   shared memory 16 k at a time, 4x4 outputs per thread.
