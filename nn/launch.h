@@ -32,8 +32,7 @@ inline rt::BufferView exact_view(const TensorView& t) { return {t.view.buffer, t
 // Throws unless the views' bytes lie apart.
 inline void check_no_overlap(const char* op, const char* a_arg, const rt::BufferView& a, const char* b_arg,
                              const rt::BufferView& b) {
-  if (a.buffer == b.buffer && a.offset < b.offset + b.size && b.offset < a.offset + a.size)
-    throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
+  if (rt::overlaps(a, b)) throw rt::Error(std::string(op) + ": " + a_arg + " and " + b_arg + " overlap");
 }
 inline void check_no_overlap(const char* op, const char* a_arg, const TensorView& a, const char* b_arg,
                              const TensorView& b) {

@@ -20,6 +20,11 @@ struct BufferView {
   VkDeviceSize size = 0;
 };
 
+// Whether two views share a byte of one buffer.
+inline bool overlaps(const BufferView& a, const BufferView& b) {
+  return a.buffer == b.buffer && a.offset < b.offset + b.size && b.offset < a.offset + a.size;
+}
+
 // Move-only owner of a VkBuffer and its sub-allocated memory.
 class Buffer {
  public:

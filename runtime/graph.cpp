@@ -148,8 +148,7 @@ void Graph::copy_rows(BufferView src, VkDeviceSize src_stride, BufferView dst, V
                 " bytes at strides " + std::to_string(src_stride) + " and " + std::to_string(dst_stride) +
                 " do not fit views of " + std::to_string(src.size) + " and " + std::to_string(dst.size) + " bytes");
   // vkCmdCopyBuffer's regions must not overlap.
-  if (src.buffer == dst.buffer && src.offset < dst.offset + dst.size && dst.offset < src.offset + src.size)
-    throw Error("copy '" + name + "': source and destination overlap");
+  if (overlaps(src, dst)) throw Error("copy '" + name + "': source and destination overlap");
   Node n{Kind::Copy, std::move(name)};
   n.args = {in(src), out(dst)};
   for (std::uint64_t r = 0; r < rows; ++r)
