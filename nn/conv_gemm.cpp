@@ -218,28 +218,36 @@ GemmVariant variant_from_environment() {
 }
 
 // col2im's variant: on CPU devices the rows variant where the w axis is small enough to
-// unroll (its outputs in registers) and the columns fit an rgba32f view; otherwise the
-// columns as r32f texels where they fit; on GPUs (the tiled GEMM) storage buffers.
-struct Col2im {
-  const rt::Kernel& kernel;
-  bool rows;
-};
-Col2im col2im_kernel(rt::Context& ctx, GemmVariant v, const ConvGeometry& geo, const rt::BufferView& col,
-                     const Epilogue& e) {
+// unroll (its outputs in registers), from blocked columns (conv_col.comp's kColBlocks) that
+// fit an rgba32f view; otherwise the columns as r32f texels where they fit; on GPUs (the
+// tiled GEMM) storage buffers.
+constexpr std::uint64_t kExactDivisions = 1u << 21;  // conv_div's range
+bool col2im_rows_fit(const rt::Context& ctx, GemmVariant v, const ConvGeometry& geo) {
   constexpr std::uint32_t kRowsMaxW = 32, kRowsMaxUnroll = 256;
+  return ctx.info().type == "CPU" && v != GemmVariant::Tiled && geo.large[2] <= kRowsMaxW &&
+         geo.small[2] <= kRowsMaxW && geo.kernel[2] * geo.small[2] <= kRowsMaxUnroll &&
+         std::uint64_t{geo.large_c} * geo.taps() < kExactDivisions;
+}
+// Bytes of one object's columns, blocked or not.
+std::uint64_t column_bytes(const ConvGeometry& geo, bool blocked) {
+  const std::uint64_t m = std::uint64_t{geo.large_c} * geo.taps();
+  if (!blocked) return m * geo.small_size() * sizeof(float);
+  const std::uint64_t block = (std::uint64_t{geo.kernel[2]} * geo.small[2] + 3) / 4 * 4;
+  return m / geo.kernel[2] * geo.small[0] * geo.small[1] * block * sizeof(float);
+}
+const rt::Kernel& col2im_kernel(rt::Context& ctx, bool rows, GemmVariant v, const ConvGeometry& geo,
+                                const rt::BufferView& col, const Epilogue& e) {
   rt::KernelSpec spec = elementwise_spec(ctx);
   add_epilogue_constants(spec, e);
-  if (ctx.info().type == "CPU" && v != GemmVariant::Tiled && geo.large[2] <= kRowsMaxW && geo.small[2] <= kRowsMaxW &&
-      geo.kernel[2] * geo.small[2] <= kRowsMaxUnroll && rt::fits_texel_view(ctx.limits(), col, 4)) {
+  if (rows) {
     spec.constants.insert(
         spec.constants.end(),
         {{3, geo.large[2]}, {4, geo.small[2]}, {5, geo.kernel[2]}, {6, geo.stride[2]}, {7, geo.pad[2]}});
-    return {ctx.kernel(shaders::conv_col2im_rows, spec), true};
+    return ctx.kernel(shaders::conv_col2im_rows, spec);
   }
-  return {ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
-                                                                                       : shaders::conv_col2im,
-                     spec),
-          false};
+  return ctx.kernel(v != GemmVariant::Tiled && rt::fits_texel_view(ctx.limits(), col) ? shaders::conv_col2im_texel
+                                                                                      : shaders::conv_col2im,
+                    spec);
 }
 
 }  // namespace
@@ -295,11 +303,13 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   // A 1x1x1 kernel with stride 1 and no pad maps positions one to one: no column buffer.
   const bool direct = geo.taps() == 1 && geo.stride == Dims3{1, 1, 1} && geo.pad == Dims3{0, 0, 0} &&
                       geo.small == geo.large && bias.buffer == nullptr && o.activation == Activation::None;
-  // Only the direct GEMM may add to its output; the columns are written afresh.
-  const rt::Kernel& gemm = ctx.kernel(
-      gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4}, weight, small),
-      gemm_spec(ctx, v, layout, m, n, geo.small_c, {direct && o.accumulate}));
+  const auto gemm_kernel = [&](const rt::KernelSpec& spec) -> const rt::Kernel& {
+    return ctx.kernel(gemm_code(ctx, v, layout, {shaders::conv_col, shaders::conv_col_texel, shaders::conv_col_texel4},
+                                weight, small),
+                      spec);
+  };
   if (direct) {
+    const rt::Kernel& gemm = gemm_kernel(gemm_spec(ctx, v, layout, m, n, geo.small_c, {o.accumulate}));
     dispatch_gemm(g, gemm, v, m, n, geo.small_c,
                   {rt::in(weight), rt::in(small), o.accumulate ? rt::inout(out_large) : rt::out(out_large)},
                   push_of(geo, o, CONV_FLAG_DIRECT),
@@ -311,24 +321,35 @@ void conv_scatter(rt::Graph& g, const ConvGeometry& geo, rt::BufferView weight, 
   // invocations per object: per row (b, lc, d) and residue of w modulo its stride, a
   // multiple of 8, or one per row (b, lc, d, h) in the rows variant; fewer than 2^21 a
   // piece in either, where their divisions are exact (conv_div).
-  const std::uint64_t object_bytes = m * geo.small_size() * sizeof(float);
   const std::uint64_t per_residue = (geo.large[2] + geo.stride[2] - 1) / geo.stride[2];
   const auto object_invocations = [&](bool rows) {
     return std::uint64_t{geo.large_c} * geo.large[0] *
            (rows ? geo.large[1] : geo.stride[2] * ((per_residue + 7) / 8 * 8));
   };
   const std::uint64_t most_invocations = std::max(object_invocations(false), object_invocations(true));
-  constexpr std::uint64_t kExactDivisions = 1u << 21;
   if (most_invocations >= kExactDivisions)
     throw rt::Error(name + ": col2im would need " + std::to_string(most_invocations) +
                     " invocations per object; fewer than 2^21 are supported");
-  const std::uint32_t per_piece = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(
-      std::min(ctx.limits().max_storage_buffer_range / object_bytes, (kExactDivisions - 1) / most_invocations), 1,
-      geo.batch));
-  // Whole rgba32f texels, for the rows variant.
-  const rt::BufferView col = g.scratch((per_piece * object_bytes + 15) / 16 * 16, name + " columns");
+  const auto objects_per_piece = [&](bool blocked) {
+    return static_cast<std::uint32_t>(
+        std::clamp<std::uint64_t>(std::min(ctx.limits().max_storage_buffer_range / column_bytes(geo, blocked),
+                                           (kExactDivisions - 1) / most_invocations),
+                                  1, geo.batch));
+  };
+  // The rows variant's blocked columns: a piece's columns within an rgba32f view, and its
+  // GEMM's columns within conv_div's range (conv_col.comp).
+  bool rows = col2im_rows_fit(ctx, v, geo);
+  std::uint32_t per_piece = objects_per_piece(rows);
+  rows = rows && per_piece * column_bytes(geo, true) / 16 <= ctx.limits().max_texel_buffer_elements &&
+         std::uint64_t{per_piece} * geo.small_size() < kExactDivisions;
+  if (!rows) per_piece = objects_per_piece(false);
+  // Whole rgba32f texels (blocked columns are).
+  const rt::BufferView col = g.scratch((per_piece * column_bytes(geo, rows) + 15) / 16 * 16, name + " columns");
+  rt::KernelSpec spec = gemm_spec(ctx, v, layout, m, n, geo.small_c, {});
+  spec.constants.push_back({11, rows ? 1u : 0u});  // kColBlocks
+  const rt::Kernel& gemm = gemm_kernel(spec);
   const bool has_bias = bias.buffer != nullptr;
-  const auto [col2im, rows] = col2im_kernel(ctx, v, geo, col, {o.accumulate, has_bias, o.activation});
+  const rt::Kernel& col2im = col2im_kernel(ctx, rows, v, geo, col, {o.accumulate, has_bias, o.activation});
   for (std::uint32_t first = 0; first < geo.batch; first += per_piece) {
     ConvGeometry piece = geo;
     piece.batch = std::min(per_piece, geo.batch - first);

@@ -1,18 +1,19 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // conv_col2im for CPU devices: the same sums as conv_col2im.comp, in the same order, one
-// invocation per output row (b, lc, l_d, l_h) and all of its l_w at once.
+// invocation per output row (b, lc, l_d, l_h) and all of its l_w at once, from columns in
+// conv_col.comp's blocks (kColBlocks).
 //
 // Why: along w the geometry is fixed by specialization constants, so the row's outputs are
-// registers and the loops over taps and small positions are unrolled. Each (tap_d, tap_h,
-// tap_w) then reads one run of small_w consecutive column entries, as rgba32f texels (a
-// 16-byte gather per lane where lavapipe gathers 4 bytes for an r32f one) shifted by the
-// run's offset modulo 4; conv_col2im.comp reads each entry with a gather of its own. Lanes
-// take consecutive lc, so every lane has the same taps and trip counts.
+// registers and the loops over taps and small positions are unrolled. Each (tap_d, tap_h)
+// and small (s_d, s_h) then reads its block, all k_w x small_w entries, as whole rgba32f
+// texels (a 16-byte gather per lane where lavapipe gathers 4 bytes for an r32f one);
+// conv_col2im.comp reads each entry with a gather of its own. Lanes take consecutive lc,
+// so every lane has the same taps and trip counts.
 #include "kernel.glsl"
 #include "conv_common.glsl"
 #include "conv_epilogue.glsl"
-#include "texel_run.glsl"
 
 layout(binding = 0, rgba32f) uniform readonly imageBuffer col;
 layout(binding = 1) readonly buffer Bias { float bias[]; };
@@ -24,10 +25,9 @@ layout(constant_id = 4) const int kSmallW = 1;
 layout(constant_id = 5) const int kKW = 1;
 layout(constant_id = 6) const int kSW = 1;
 layout(constant_id = 7) const int kPW = 0;
-const int kTexels = PTN_RUN_TEXELS(kSmallW);
+const int kBlockTexels = (kKW * kSmallW + 3) / 4;  // conv_col_block() / 4
 
 void main() {
-  const uint S = conv_small_size(), T = conv_taps(), N = pc.p.batch * S;
   const uint e = PTN_GLOBAL_ID.x;
   const uint rows = pc.p.batch * pc.p.large_d * pc.p.large_h;
   const uint row = conv_div(e, pc.p.large_c), lc = e - row * pc.p.large_c;
@@ -41,8 +41,8 @@ void main() {
   const ivec2 t0 = ivec2(ld, lh) + pad - s0 * stride;
   const ivec2 m_end = min(conv_div(ksize - t0 + stride - 1, stride), s0 + 1);
   const ivec2 m_begin = max(s0 - small + 1, ivec2(0));
-  const uint base = lc * T * N + b * S;
-  const int last_texel = imageSize(col) - 1;
+  // Blocks ((t_d, t_h), (b, s_d, s_h), lc), lc fastest (conv_col.comp's kColBlocks).
+  const uint blocks_per_tap = pc.p.batch * pc.p.small_d * pc.p.small_h;
 
   float acc[kLargeW];
   for (int w = 0; w < kLargeW; ++w) acc[w] = 0.0;
@@ -50,17 +50,18 @@ void main() {
     const int td = t0.x + md * stride.x, sd = s0.x - md;
     for (int mh = m_begin.y; mh < m_end.y; ++mh) {
       const int th = t0.y + mh * stride.y, sh = s0.y - mh;
-      const uint row_s = base + uint((sd * small.y + sh) * kSmallW);
-      const uint row_t = uint((td * ksize.y + th) * kKW);
-      for (int tw = 0; tw < kKW; ++tw) {
-        // The run col[at .. at + kSmallW - 1]: texels at / 4 .., shifted by at % 4.
-        const uint at = (row_t + uint(tw)) * N + row_s, first = at / 4u, shift = at % 4u;
-        float f[4 * kTexels];
-        PTN_LOAD_RUN(col, first, last_texel, kTexels, f);
-        for (int sw = 0; sw < kSmallW; ++sw) {
-          const int lw = sw * kSW - kPW + tw;
-          if (lw < 0 || lw >= kLargeW) continue;
-          acc[lw] += PTN_RUN_AT(f, shift, sw);
+      const uint block =
+          ((uint(td) * pc.p.k_h + uint(th)) * blocks_per_tap + (b * pc.p.small_d + uint(sd)) * pc.p.small_h + uint(sh)) *
+              pc.p.large_c +
+          lc;
+      // Entry j of the block is (tap_w, s_w) = (j / kSmallW, j % kSmallW), constants once
+      // the loops unroll (forced: NIR left deconv3's 23 texels a loop, 2.3x slower), one
+      // texel live at a time.
+      [[unroll]] for (int q = 0; q < kBlockTexels; ++q) {
+        const vec4 v = imageLoad(col, int(block) * kBlockTexels + q);
+        [[unroll]] for (int c = 0; c < 4; ++c) {
+          const int j = 4 * q + c, tw = j / kSmallW, sw = j - tw * kSmallW, lw = sw * kSW - kPW + tw;
+          if (j < kKW * kSmallW && lw >= 0 && lw < kLargeW) acc[lw] += v[c];
         }
       }
     }

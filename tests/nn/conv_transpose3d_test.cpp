@@ -94,14 +94,15 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
 }
 
-// The builds CPU devices run by default (col2im's rows variant, columns as rgba32f
-// texels; the weight gradient from a channels-last copy of x where its positions are no
+// The builds CPU devices run by default (col2im's rows variant, from blocked columns
+// read as rgba32f texels; the weight gradient from a channels-last copy of x where its positions are no
 // multiple of 4; the backward-data from a padded copy of the weight where its rows are a
 // multiple of 4 KiB, as in the first case) add the same terms in the same order as the
 // storage builds they replace.
 TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
   const std::vector<Case> all = cases();
   bool want_padded = true;  // the first case's backward-data (162 columns, rows of 8 KiB)
+  bool want_blocks = true;  // the second case's columns: blocks of 32 floats for 5 x 6 entries
   auto run = [&](const Case& c) {
     const nn::Shape ys = nn::conv_transpose3d_output_shape(c.x, c.w, c.p);
     const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
@@ -118,14 +119,22 @@ TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
     nn::conv_transpose3d_backward_weight(g, tx, tdy, tdw, {}, c.p);
     g.run();
     bool padded = false;
-    for (const rt::NodeProfile& n : g.profile()) padded = padded || n.name.ends_with(" padded weight");
+    double col2im_bytes = 0;
+    for (const rt::NodeProfile& n : g.profile()) {
+      padded = padded || n.name.ends_with(" padded weight");
+      if (n.name.ends_with(" col2im")) col2im_bytes = n.work.bytes;
+    }
     EXPECT_EQ(padded, &c == &all.front() && want_padded);
+    if (&c == &all[1]) {  // 24 x 125 rows of 216 columns, plain or in 600 x 36 blocks
+      const double columns = want_blocks ? 600.0 * 36 * 32 * 4 : 3000.0 * 216 * 4;
+      EXPECT_EQ(col2im_bytes, columns + 4.0 * nn::numel(ys));
+    }
     return std::vector{ctx().download<float>(ty.buffer()), ctx().download<float>(tdx.buffer()),
                        ctx().download<float>(tdw.buffer())};
   };
   std::vector<std::vector<std::vector<float>>> results;
   for (const Case& c : all) results.push_back(run(c));
-  want_padded = false;
+  want_padded = want_blocks = false;
   lower_limits("texel_buffer_elements=1");
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto storage = run(all[i]);
