@@ -55,8 +55,8 @@ void main() {
               pc.p.large_c +
           lc;
       // Entry j of the block is (tap_w, s_w) = (j / kSmallW, j % kSmallW), constants once
-      // the loops unroll (forced: NIR left deconv3's 23 texels a loop, 2.3x slower), one
-      // texel live at a time.
+      // the loops unroll (forced: NIR's own limits left deconv3's 23 texels a loop, and
+      // acc then needs variable indices), one texel live at a time.
       [[unroll]] for (int q = 0; q < kBlockTexels; ++q) {
         const vec4 v = imageLoad(col, int(block) * kBlockTexels + q);
         [[unroll]] for (int c = 0; c < 4; ++c) {
