@@ -61,8 +61,8 @@ uint gemm_c_index(uint m, GemmCol c) {
   if (kColBlocks) {  // m = (lc, (tap_d, tap_h), tap_w), below 2^21 too
     const uint lc = conv_div(m, conv_taps()), t = m - lc * conv_taps();
     const uint tdh = conv_div(t, pc.p.k_w), tw = t - tdh * pc.p.k_w;
-    const uint blocks_per_tap = pc.p.batch * pc.p.small_d * pc.p.small_h * pc.p.large_c;
-    return (tdh * blocks_per_tap + lc) * conv_col_block() + tw * pc.p.small_w + c.block_at;
+    const uint blocks_per_tap = pc.p.batch * pc.p.small_d * pc.p.small_h;  // per (tap_d, tap_h) and lc
+    return (tdh * blocks_per_tap * pc.p.large_c + lc) * conv_col_block() + tw * pc.p.small_w + c.block_at;
   }
   return (pc.p.flags & CONV_FLAG_DIRECT) != 0 ? c.direct_base + m * conv_small_size() : m * GEMM_N + c.n;
 }

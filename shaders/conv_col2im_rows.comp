@@ -42,7 +42,7 @@ void main() {
   const ivec2 m_end = min(conv_div(ksize - t0 + stride - 1, stride), s0 + 1);
   const ivec2 m_begin = max(s0 - small + 1, ivec2(0));
   // Blocks ((t_d, t_h), (b, s_d, s_h), lc), lc fastest (conv_col.comp's kColBlocks).
-  const uint blocks_per_tap = pc.p.batch * pc.p.small_d * pc.p.small_h;
+  const uint blocks_per_tap = pc.p.batch * pc.p.small_d * pc.p.small_h;  // per (tap_d, tap_h) and lc
 
   float acc[kLargeW];
   for (int w = 0; w < kLargeW; ++w) acc[w] = 0.0;

@@ -1,7 +1,7 @@
 // Runs of consecutive floats at any alignment, read as rgba32f texels (bias_grad's CPU
-// build, conv_col2im_rows): the run's texels unpacked into a float array, then float j of
-// the run picked by the run's offset modulo 4 with selects, so that every index is a
-// constant once the loops over j unroll (a variable index would put the array in memory).
+// build): the run's texels unpacked into a float array, then float j of the run picked by
+// the run's offset modulo 4 with selects, so that every index is a constant once the loops
+// over j unroll (a variable index would put the array in memory).
 #define PTN_RUN_TEXELS(n) (((n) + 6) / 4)  // texels a run of n floats can touch
 // t[0 .. 4 * texels) = the floats of texels first, first + 1, ..., each index clamped to
 // [0, last] (the clamped ones are never picked for a float of the run).

@@ -94,11 +94,11 @@ TEST_F(ConvTranspose3dTest, MatchesReferenceWithColumns) {
   for (const Case& c : cases()) check_case(c, nn::GemmVariant::Columns);
 }
 
-// The builds CPU devices run by default (col2im's rows variant, from blocked columns
-// read as rgba32f texels; the weight gradient from a channels-last copy of x where its positions are no
-// multiple of 4; the backward-data from a padded copy of the weight where its rows are a
-// multiple of 4 KiB, as in the first case) add the same terms in the same order as the
-// storage builds they replace.
+// The builds CPU devices run by default (col2im's rows variant, from blocked columns read
+// as rgba32f texels, as in the second case; the weight gradient from a channels-last copy
+// of x where its positions are no multiple of 4; the backward-data from a padded copy of
+// the weight where its rows are a multiple of 4 KiB, as in the first case) add the same
+// terms in the same order as the storage builds they replace.
 TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
   const std::vector<Case> all = cases();
   bool want_padded = true;  // the first case's backward-data (162 columns, rows of 8 KiB)
