@@ -232,8 +232,8 @@ bool col2im_rows_fit(const rt::Context& ctx, GemmVariant v, const ConvGeometry& 
 std::uint64_t column_bytes(const ConvGeometry& geo, bool blocked) {
   const std::uint64_t m = std::uint64_t{geo.large_c} * geo.taps();
   if (!blocked) return m * geo.small_size() * sizeof(float);
-  const std::uint64_t block = (std::uint64_t{geo.kernel[2]} * geo.small[2] + 3) / 4 * 4;
-  return m / geo.kernel[2] * geo.small[0] * geo.small[1] * block * sizeof(float);
+  return m / geo.kernel[2] * geo.small[0] * geo.small[1] * CONV_COL_BLOCK(std::uint64_t{geo.kernel[2]}, geo.small[2]) *
+         sizeof(float);
 }
 const rt::Kernel& col2im_kernel(rt::Context& ctx, bool rows, GemmVariant v, const ConvGeometry& geo,
                                 const rt::BufferView& col, const Epilogue& e) {

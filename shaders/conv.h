@@ -35,5 +35,8 @@ PTN_SHADER_NAMESPACE_END
 #define CONV_FLAG_CHANNELS_LAST 16u  // conv_weight_grad: small as [batch][positions][small_c]
 #define CONV_FLAG_PADDED_A 32u       // conv_gather, conv_weight_grad: A's rows CONV_A_PAD floats longer
 #define CONV_A_PAD 16u
+// Floats of a block of conv_col's blocked columns (kColBlocks): k_w x small_w entries,
+// rounded up to whole rgba32f texels.
+#define CONV_COL_BLOCK(k_w, small_w) (((k_w) * (small_w) + 3) / 4 * 4)
 
 #endif

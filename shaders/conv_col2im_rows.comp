@@ -25,7 +25,7 @@ layout(constant_id = 4) const int kSmallW = 1;
 layout(constant_id = 5) const int kKW = 1;
 layout(constant_id = 6) const int kSW = 1;
 layout(constant_id = 7) const int kPW = 0;
-const int kBlockTexels = (kKW * kSmallW + 3) / 4;  // conv_col_block() / 4
+const int kBlockTexels = CONV_COL_BLOCK(kKW, kSmallW) / 4;
 
 void main() {
   const uint e = PTN_GLOBAL_ID.x;

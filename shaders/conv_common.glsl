@@ -7,9 +7,7 @@ PTN_PUSH(ConvPush)
 uint conv_small_size() { return pc.p.small_d * pc.p.small_h * pc.p.small_w; }
 uint conv_large_size() { return pc.p.large_d * pc.p.large_h * pc.p.large_w; }
 uint conv_taps() { return pc.p.k_d * pc.p.k_h * pc.p.k_w; }
-// Floats of a block of blocked columns (conv_col.comp's kColBlocks): k_w x small_w, rounded
-// up to whole rgba32f texels.
-uint conv_col_block() { return (pc.p.k_w * pc.p.small_w + 3u) / 4u * 4u; }
+uint conv_col_block() { return CONV_COL_BLOCK(pc.p.k_w, pc.p.small_w); }
 
 #define GEMM_K_BEGIN pc.p.k_begin
 #define GEMM_K_END (pc.p.k_begin + pc.p.k_count)
