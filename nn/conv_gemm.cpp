@@ -414,22 +414,21 @@ void bias_grad(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, std::u
   check_floats("bias_grad", "db", db, channels);
   const double n = double(batch) * double(positions);
   // Short sums: one invocation per channel (kSlots 1); long ones: a power-of-two
-  // workgroup per channel for the shared-memory tree.
+  // workgroup per channel for the shared-memory tree, over texels of T floats a row.
   const bool serial = n <= kSerialBiasSum;
   const std::uint32_t max_wg = std::min<std::uint32_t>(256, g.context().limits().max_workgroup_invocations);
   std::uint32_t wg = 1;
   while (wg * 2 <= max_wg) wg *= 2;
-  check_loop("bias_grad", g.context(), serial ? n : (n + wg - 1) / wg);
+  const std::uint64_t row_texels = (positions + 6) / 4;
+  check_loop("bias_grad", g.context(), serial ? n : (double(batch) * double(row_texels) + wg - 1) / wg);
   // The CPU build gives an invocation `run` slots (shaders/bias_grad.comp).
-  const bool cpu = wg >= 4 && stream_cpu_takes(g.context(), {dy}) && rt::fits_texel_view(g.context().limits(), dy, 4);
+  const bool cpu = stream_cpu_takes(g.context(), {dy}) && rt::fits_texel_view(g.context().limits(), dy, 4);
+  std::uint32_t run = 1;
+  while (cpu && !serial && run * 2 <= std::min(kBiasRun, wg)) run *= 2;
   rt::KernelSpec spec;
-  const std::uint32_t run = std::min<std::uint32_t>(kBiasRun, wg);
-  spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : cpu ? wg / run : wg, 1, 1};
-  spec.constants = {{3, serial ? 1u : wg}};
-  if (cpu) spec.constants.push_back({4, run});
-  // The partial sums: a float per slot, or a vec4 per 4 slots (at least one) in the CPU build.
-  const std::uint32_t slots = serial ? 1 : wg;
-  spec.shared_memory = (cpu ? (slots + 3) / 4 * 4 : slots) * sizeof(float);
+  spec.workgroup = {serial ? std::min<std::uint32_t>(64, max_wg) : wg / run, 1, 1};
+  spec.constants = {{3, serial ? 1u : wg}, {4, run}};
+  spec.shared_memory = (serial ? 1 : wg / run) * 4 * sizeof(float);  // a vec4 per invocation
   const rt::Kernel& k = g.context().kernel(cpu ? shaders::bias_grad_cpu : shaders::bias_grad, spec);
   const std::array<std::uint32_t, 3> groups =
       serial ? k.groups_for({channels, 1, 1}) : std::array<std::uint32_t, 3>{channels, 1, 1};

@@ -1,78 +1,65 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // db[c] (+)= sum_{b, s} dy[b][c][s], for the tensor described as the small side of
 // ConvPush (batch, small_c, small_d/h/w). Two modes, by kSlots:
-// - kSlots > 1 (long sums, convolutions): one workgroup per channel; invocation t
-//   sums elements t, t + G, ... (G = kSlots), then a tree through shared memory adds
-//   the partial sums in an order fixed by G, so results are deterministic and no
-//   invocation loops more than (batch * positions) / G times (lavapipe stops any
-//   invocation's loops after 65535 iterations).
+// - kSlots > 1 (long sums, convolutions): one workgroup per channel, summing whole texels
+//   (4 floats from a multiple of 4 in dy) with the floats outside the channel's rows
+//   masked to 0. Row (b, c) of S floats starts at r0 = (b * small_c + c) * S and is
+//   covered by T = (S + 6) / 4 texels from r0 / 4 (the last one or two past the row are
+//   all masked where r0 % 4 leaves room). Entry e = b * T + k of the channel is texel k of
+//   row b; slot t (of kSlots) adds entries t, t + kSlots, ... as a vec4, then a tree
+//   through shared memory adds the slots and the vec4's components in an order fixed by
+//   kSlots, so results are deterministic and no invocation loops more than
+//   batch * T / kSlots times (lavapipe stops any invocation's loops after 65535).
 // - kSlots = 1 (short sums, linear layers: batch * 1 position): one invocation per
 //   channel sums in order; a workgroup per channel would cost lavapipe's per-workgroup
 //   overhead thousands of times for a handful of additions.
-// The CPU build (bias_grad_cpu, PTN_STREAM_CPU) reads dy as rgba32f texels and gives each
-// invocation kRun consecutive slots, whose elements are then runs of kRun consecutive
-// floats: a few 16-byte loads where lavapipe would loop over the lanes for each float.
-// The tree adds the same pairs of slots, so the sums are the storage build's bit for bit,
-// with kRun times fewer invocations (lavapipe switches between a workgroup's subgroups at
-// every barrier).
+// The CPU build (bias_grad_cpu, PTN_STREAM_CPU) reads dy as rgba32f texels, each a few
+// 16-byte loads where lavapipe would loop over the lanes for each float of a storage
+// load, and gives each invocation kRun consecutive slots, so a workgroup is one subgroup
+// and its barriers switch nothing. Both builds add the same vec4s in the same order: the
+// same bits.
 #include "kernel.glsl"
 #include "conv_common.glsl"
 #ifdef PTN_STREAM_CPU
-#include "stream.glsl"
-#include "texel_run.glsl"
-PTN_STREAM_IN(0, dy);
-#define DY(at) PTN_LOAD1(dy, at)
+layout(binding = 0, rgba32f) uniform readonly imageBuffer dy4;
+float dy_at(uint e) { return imageLoad(dy4, int(e / 4u))[e % 4u]; }
 #else
 layout(binding = 0) readonly buffer Dy { float dy[]; };
-#define DY(at) dy[at]
+float dy_at(uint e) { return dy[e]; }
 #endif
 layout(binding = 1) buffer Db { float db[]; };
 
 layout(constant_id = 3) const uint kSlots = 64;  // slots (partial sums) per channel, a power of two
-
-// Element i = b * S + s of channel c, walked by steps of `step`: the offset of dy[b][c][s]
-// is carried from one to the next instead of divided out (lavapipe divides once per lane).
-struct Cursor {
-  uint s, at;
-};
-Cursor cursor(uint c, uint i) {
-  const uint S = conv_small_size(), b = conv_div(i, S), s = i - b * S;
-  return Cursor(s, (b * pc.p.small_c + c) * S + s);
-}
-void advance(inout Cursor q, uint step) {
-  const uint S = conv_small_size();
-  q.s += step;
-  q.at += step;
-  while (q.s >= S) {
-    q.s -= S;
-    q.at += (pc.p.small_c - 1) * S;
-  }
-}
+layout(constant_id = 4) const uint kRun = 1;     // slots an invocation: a power of two, at most kSlots and 16
+shared vec4 partial[kSlots / kRun];
 
 void store(uint c, float sum) { db[c] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? db[c] + sum : sum; }
 
 // The sum of one channel in order, one invocation per channel.
 void serial_sum() {
-  const uint c = PTN_GLOBAL_ID.x;
+  const uint c = PTN_GLOBAL_ID.x, S = conv_small_size();
   if (c >= pc.p.small_c) return;
   float acc = 0.0;
-  Cursor q = cursor(c, 0);
-  for (uint i = 0; i < pc.p.batch * conv_small_size(); ++i, advance(q, 1)) acc += DY(q.at);
+  for (uint b = 0; b < pc.p.batch; ++b)
+    for (uint s = 0; s < S; ++s) acc += dy_at((b * pc.p.small_c + c) * S + s);
   store(c, acc);
 }
 
+// Texel k of row (b, c), its floats outside the row (or past the last row) as 0.
+vec4 row_texel(uint b, uint c, uint k) {
+  const uint S = conv_small_size(), r0 = (b * pc.p.small_c + c) * S, q = r0 / 4u + k;
+  // Positions in the row of the texel's floats; those before the row wrap past S.
+  const uvec4 pos = 4u * k + uvec4(0, 1, 2, 3) - r0 % 4u;
+  const bvec4 in_row = b < pc.p.batch ? lessThan(pos, uvec4(S)) : bvec4(false);
 #ifdef PTN_STREAM_CPU
-layout(constant_id = 4) const uint kRun = 16;  // slots an invocation: a multiple of 4, at most kSlots
-const uint kTexels = PTN_RUN_TEXELS(kRun);
-shared vec4 partial[(kSlots + 3u) / 4u];  // one in the serial mode
-
-// Floats at .. at + kRun - 1 of dy.
-void load_run(uint at, out float f[kRun]) {
-  float t[4 * kTexels];
-  const uint shift = at % 4u;
-  PTN_LOAD_RUN(dy, at / 4u, imageSize(dy) - 1, kTexels, t);
-  for (uint j = 0; j < kRun; ++j) f[j] = PTN_RUN_AT(t, shift, j);
+  const vec4 v = imageLoad(dy4, min(int(q), imageSize(dy4) - 1));
+#else
+  vec4 v;
+  for (uint i = 0; i < 4u; ++i) v[i] = in_row[i] ? dy[4u * q + i] : 0.0;
+#endif
+  return mix(vec4(0.0), v, in_row);  // a select: NaNs of other rows stay out
 }
 
 void main() {
@@ -80,67 +67,36 @@ void main() {
     serial_sum();
     return;
   }
-  const uint S = conv_small_size(), n = pc.p.batch * S, c = PTN_GROUP_ID.x, u = gl_LocalInvocationID.x;
-  const uint wrap = (pc.p.small_c - 1u) * S;  // from the end of row (b, c) to row (b + 1, c)
-  float acc[kRun];
-  for (uint j = 0; j < kRun; ++j) acc[j] = 0.0;
-  Cursor q = cursor(c, kRun * u);
-  for (uint i = kRun * u; i < n; i += kSlots, advance(q, kSlots)) {
-    // Elements i .. i + kRun - 1: row (b, c) from q.at, the rest from row (b + 1, c) (kRun <=
-    // S) or one by one; those from n on add 0.
-    float f[kRun];
-    load_run(q.at, f);
-    const uint in_row = S - q.s;
-    if (in_row < kRun) {
-      if (kRun <= S) {
-        float g[kRun];
-        load_run(q.at + wrap, g);
-        for (uint j = 0; j < kRun; ++j) f[j] = j < in_row ? f[j] : g[j];
-      } else {
-        uint s = q.s, at = q.at;  // advance(1) without its loop, so that this one unrolls
-        for (uint j = 0; j < kRun; ++j) {
-          f[j] = i + j < n ? DY(at) : 0.0;
-          ++s;
-          ++at;
-          at += s == S ? wrap : 0u;
-          s = s == S ? 0u : s;
-        }
-      }
+  const uint S = conv_small_size(), T = (S + 6u) / 4u, c = PTN_GROUP_ID.x, u = gl_LocalInvocationID.x;
+  const uint W = gl_WorkGroupSize.x;  // kSlots / kRun
+  // Entry u + m * W is texel k of row b, for slot u + (m % kRun) * W.
+  const uint rows_a_step = W / T, k_a_step = W % T;
+  uint b = u / T, k = u % T;
+  vec4 acc[kRun];
+  [[unroll]] for (uint a = 0; a < kRun; ++a) acc[a] = vec4(0.0);
+  while (b < pc.p.batch) {
+    [[unroll]] for (uint a = 0; a < kRun; ++a) {
+      acc[a] += row_texel(b, c, k);
+      k += k_a_step;
+      const bool wrap = k >= T;  // a select, not a branch: lanes wrap at different steps
+      b += rows_a_step + (wrap ? 1u : 0u);
+      k = wrap ? k - T : k;
     }
-    for (uint j = 0; j < kRun; ++j) acc[j] += i + j < n ? f[j] : 0.0;
   }
-  for (uint j = 0; j < kRun; j += 4) partial[(kRun * u + j) / 4u] = vec4(acc[j], acc[j + 1], acc[j + 2], acc[j + 3]);
+  // The tree: slot t += slot t + h for h = kSlots / 2, ..., 1; from h = W down the slots
+  // paired are one invocation's, then through shared memory.
+  // Constant bounds, so that both loops unroll and acc stays in registers (h = 8 >> l).
+  [[unroll]] for (uint l = 0; l < 4u; ++l)
+    [[unroll]] for (uint a = 0; a < 8u; ++a)
+      if (a < (8u >> l) && (8u >> l) < kRun) acc[a] += acc[a + (8u >> l)];
+  partial[u] = acc[0];
   barrier();
-  // Slot t += slot t + half, as in the storage build: for half >= 4 vec4 t / 4 += vec4
-  // (t + half) / 4, component by component; then half = 2 and 1 inside vec4 0.
-  for (uint half_size = kSlots / 8u; half_size > 0; half_size /= 2) {
-    for (uint v = u; v < half_size; v += gl_WorkGroupSize.x) partial[v] += partial[v + half_size];
+  for (uint half_size = W / 2u; half_size > 0; half_size /= 2u) {
+    if (u < half_size) partial[u] += partial[u + half_size];
     barrier();
   }
   if (u == 0) {
     const vec4 p = partial[0];
-    store(c, (p.x + p.z) + (p.y + p.w));
+    store(c, (p.x + p.y) + (p.z + p.w));
   }
 }
-#else
-shared float partial[kSlots];
-
-void main() {
-  if (kSlots == 1) {
-    serial_sum();
-    return;
-  }
-  const uint n = pc.p.batch * conv_small_size();
-  const uint c = PTN_GROUP_ID.x, t = gl_LocalInvocationID.x;
-  float acc = 0.0;
-  Cursor q = cursor(c, t);
-  for (uint i = t; i < n; i += kSlots, advance(q, kSlots)) acc += dy[q.at];
-  partial[t] = acc;
-  barrier();
-  for (uint half_size = kSlots / 2; half_size > 0; half_size /= 2) {
-    if (t < half_size) partial[t] += partial[t + half_size];
-    barrier();
-  }
-  if (t == 0) store(c, partial[0]);
-}
-#endif

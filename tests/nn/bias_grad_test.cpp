@@ -1,6 +1,8 @@
 // bias_grad (nn/conv_gemm.h) against channel sums in double, and its two builds (rgba32f
-// texels and 4 slots an invocation on CPU devices, storage loads) adding in the same order.
+// texels and 16 slots an invocation on CPU devices, storage loads) adding in the same order.
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "nn/conv_gemm.h"
 #include "nn/tensor.h"
@@ -38,6 +40,25 @@ TEST_F(VkTest, BiasGradMatchesChannelSums) {
     std::vector<double> plus_half = want;
     for (double& v : plus_half) v += 0.5;
     EXPECT_LT(rel_l2(device_bias_grad(ctx(), c, dy, true), plus_half), 1e-5);
+  }
+}
+
+// Both builds read whole texels, a row's first and last shared with other channels' rows:
+// a NaN or an Inf there must stay out of this channel's sum.
+TEST_F(VkTest, BiasGradKeepsOtherChannelsOut) {
+  const Case c{3, 3, 301};
+  auto dy = random_floats(std::size_t{c.batch} * c.channels * c.positions, 7);
+  for (std::uint32_t b = 0; b < c.batch; ++b)
+    for (std::uint32_t s = 0; s < c.positions; ++s)
+      dy[(b * c.channels + 1) * c.positions + s] =
+          s % 2 ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+  const auto want = channel_sums(dy, c.channels, c.positions);
+  for (bool storage : {false, true}) {
+    SCOPED_TRACE(storage ? "storage build" : "default build");
+    if (storage) lower_limits("texel_buffer_elements=1");
+    const auto got = device_bias_grad(ctx(), c, dy, false);
+    EXPECT_TRUE(std::isnan(got[1]));
+    for (std::uint32_t ch : {0u, 2u}) EXPECT_NEAR(got[ch], want[ch], 1e-4 * (1 + std::abs(want[ch])));
   }
 }
 
