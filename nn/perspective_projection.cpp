@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "nn/launch.h"
+#include "nn/stream.h"
 #include "ptn_nn_shaders.h"
 #include "runtime/error.h"
 #include "shaders/perspective_projection_backward.h"
@@ -164,24 +166,25 @@ void perspective_projection_backward(rt::Graph& graph, const TensorView& grad_si
   const rt::BufferView sums{scratch.buffer, scratch.offset, sums_bytes};
   const std::uint32_t objects = grad_volume.shape[0], images = objects * views;
   rt::Context& context = graph.context();
-  rt::KernelSpec spec = tile_spec(context);
-  spec.constants = {{3, 0}};
-  const rt::Kernel& scatter = context.kernel(shaders::perspective_projection_backward, spec);
-  spec.constants = {{3, 1}};
-  const rt::Kernel& resolve = context.kernel(shaders::perspective_projection_backward, spec);
-
-  const std::vector<rt::Arg> args{
-      rt::in(grad_silhouettes.view), rt::in(rt::BufferView{argmax.buffer, argmax.offset, grad_silhouettes.bytes()}),
-      rt::in(cameras.view), rt::inout(sums), accumulate ? rt::inout(grad_volume.view) : rt::out(grad_volume.view)};
-  const shader::PerspectiveProjectionBackwardPush push{push_grid(grad_volume.shape, views, grid), objects,
-                                                       accumulate ? 1u : 0u};
-  const double pixels = double(grad_silhouettes.numel()), voxels = double(grad_volume.numel());
+  const rt::Kernel& scatter = context.kernel(shaders::perspective_projection_backward, tile_spec(context));
+  const shader::PerspectiveProjectionBackwardPush push{push_grid(grad_volume.shape, views, grid), objects};
+  const double pixels = double(grad_silhouettes.numel());
   graph.fill(sums, 0, op + " (zero sums)");
-  // Per pixel: gradient and argmax in, 8 corners of about 2 atomics; per voxel: 6 words in, 1 (or 2) out.
-  graph.dispatch(scatter, {tiles(scatter, grid), images, 1}, args, push,
-                 {pixels * 8 * 4, pixels * 8 + 64.0 * images + pixels * 8 * 8}, op + " (scatter)");
-  graph.dispatch(resolve, resolve.groups_for({grad_volume.numel(), 1, 1}), args, push,
-                 {voxels * 8, voxels * (24 + 4 * (accumulate ? 2 : 1))}, op + " (resolve)");
+  // Per pixel: gradient and argmax in, 8 corners of about 2 atomics.
+  graph.dispatch(
+      scatter, {tiles(scatter, grid), images, 1},
+      {rt::in(grad_silhouettes.view), rt::in(rt::BufferView{argmax.buffer, argmax.offset, grad_silhouettes.bytes()}),
+       rt::in(cameras.view), rt::inout(sums)},
+      push, {pixels * 8 * 4, pixels * 8 + 64.0 * images + pixels * 8 * 8}, op + " (scatter)");
+  // Per voxel: 6 words in, 1 float out (and 1 in).
+  const std::uint32_t count = static_cast<std::uint32_t>(grad_volume.numel());
+  const rt::BufferView voxel_sums{sums.buffer, sums.offset, sums.size - 4};
+  stream(
+      graph, shaders::perspective_projection_backward_resolve, shaders::perspective_projection_backward_resolve_cpu,
+      elementwise_spec(context), count,
+      {{rt::in(voxel_sums), true, 6}, {rt::in(sums), false}, {rt::in(grad_volume.view)}, {rt::out(grad_volume.view)}},
+      shader::PerspectiveProjectionResolvePush{0, accumulate ? 1u : 0u, 6 * count},
+      {8, 24.0 + 4 * (accumulate ? 2 : 1)}, op + " (resolve)");
 }
 
 ProjectionReference perspective_projection_forward_reference(const std::vector<double>& volume,

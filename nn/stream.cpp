@@ -35,10 +35,14 @@ bool stream_cpu_takes(const rt::Context& context, const std::vector<rt::BufferVi
 std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std::vector<StreamArg>& args,
                                           std::uint64_t count, std::uint32_t workgroup) {
   const rt::Limits& l = context.limits();
-  for (const StreamArg& a : args)
-    if (a.per_float && a.arg.view.size < count * sizeof(float))
-      throw rt::Error("stream kernel: a view holds " + std::to_string(a.arg.view.size / sizeof(float)) + " floats, " +
+  std::uint64_t words = 1;  // the most of any view, per float of the count
+  for (const StreamArg& a : args) {
+    if (!a.per_float) continue;
+    if (a.arg.view.size < count * a.words * 4)
+      throw rt::Error("stream kernel: a view holds " + std::to_string(a.arg.view.size / (a.words * 4)) + " floats, " +
                       std::to_string(count) + " needed");
+    words = std::max<std::uint64_t>(words, a.words);
+  }
   // The CPU build where every per-float view starts aligned for it: its body ends on a
   // boundary aligned for the storage build too, which takes the rest.
   const std::uint64_t ca = cpu_alignment(l);
@@ -51,15 +55,15 @@ std::vector<StreamLaunch> stream_launches(const rt::Context& context, const std:
   if (cpu) {
     body = chunk_floats(count * sizeof(float), ca);
     const std::uint64_t most =
-        chunk_floats(std::min<std::uint64_t>(
-                         {l.max_storage_buffer_range, std::uint64_t{16} * l.max_texel_buffer_elements, 32 * groups}),
+        chunk_floats(std::min<std::uint64_t>({l.max_storage_buffer_range / words,
+                                              std::uint64_t{16} * l.max_texel_buffer_elements / words, 32 * groups}),
                      ca);
     if (most == 0) body = 0;
     for (std::uint64_t first = 0; first < body; first += most)
       launches.push_back({true, first, static_cast<std::uint32_t>(std::min(most, body - first))});
   }
   const std::uint64_t most =
-      chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range, 16ull * groups), storage_alignment(l));
+      chunk_floats(std::min<std::uint64_t>(l.max_storage_buffer_range / words, 16ull * groups), storage_alignment(l));
   if (most == 0 && body < count)
     throw rt::Error("stream kernel: the device's workgroup count leaves no room for a launch");
   for (std::uint64_t first = body; first < count; first += most)

@@ -18,7 +18,8 @@ namespace ptn::nn {
 
 struct StreamArg {
   rt::Arg arg;
-  bool per_float = true;  // false: bound whole in every launch (hyperparameters, flags)
+  bool per_float = true;    // false: bound whole in every launch (hyperparameters, flags)
+  std::uint32_t words = 1;  // per_float: 32-bit words of the view per float of the count
 };
 
 // One launch: which build, and the floats [first, first + count) of every per-float view.
@@ -51,7 +52,8 @@ void stream(rt::Graph& graph, const rt::ShaderCode& storage, const rt::ShaderCod
     std::vector<rt::Arg> bound;
     for (const StreamArg& a : args) {
       rt::Arg b = a.arg;
-      if (a.per_float) b.view = {b.view.buffer, b.view.offset + l.first * sizeof(float), l.count * sizeof(float)};
+      if (a.per_float)
+        b.view = {b.view.buffer, b.view.offset + l.first * a.words * 4, std::uint64_t{l.count} * a.words * 4};
       bound.push_back(b);
     }
     push.count = l.count;

@@ -99,8 +99,8 @@ void Graph::dispatch_bytes(const Kernel& kernel, std::array<std::uint32_t, 3> gr
                   (declared == Access::Read    ? "readonly"
                    : declared == Access::Write ? "writeonly"
                                                : "read-write"));
-    if (b.texel_floats) {
-      check_texel_view(limits, where, a.view, b.texel_floats);
+    if (b.texel_words) {
+      check_texel_view(limits, where, a.view, b.texel_words);
       continue;
     }
     // Uniform and storage buffers have limits of their own (64 KiB is common for uniform ones).
@@ -197,7 +197,7 @@ void Graph::record() {
     all_stages |= stage_of(n.kind == Kind::Dispatch);
     if (n.kind != Kind::Dispatch) continue;
     ++sets;
-    for (const auto& b : n.kernel->interface().bindings) ++(b.texel_floats ? texel : b.uniform ? uniform : storage);
+    for (const auto& b : n.kernel->interface().bindings) ++(b.texel_words ? texel : b.uniform ? uniform : storage);
   }
   std::vector<VkDescriptorSet> descriptor_sets;
   if (sets) {
@@ -229,10 +229,12 @@ void Graph::record() {
     for (std::uint32_t i = 0; i < n.args.size(); ++i) {
       const BufferView& v = n.args[i].view;
       infos.push_back({v.buffer->handle(), v.offset, v.size});
-      if (!bindings[i].texel_floats) continue;
+      if (!bindings[i].texel_words) continue;
       VkBufferViewCreateInfo vi{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
       vi.buffer = v.buffer->handle();
-      vi.format = bindings[i].texel_floats == 4 ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32_SFLOAT;
+      const bool four = bindings[i].texel_words == 4;
+      vi.format = bindings[i].texel_uint ? (four ? VK_FORMAT_R32G32B32A32_UINT : VK_FORMAT_R32_UINT)
+                                         : (four ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32_SFLOAT);
       vi.offset = v.offset;
       vi.range = v.size;
       check(vkCreateBufferView(d, &vi, nullptr, &views[i]), "vkCreateBufferView");
@@ -245,7 +247,7 @@ void Graph::record() {
       w.dstBinding = i;
       w.descriptorCount = 1;
       w.descriptorType = descriptor_type(bindings[i]);
-      if (bindings[i].texel_floats)
+      if (bindings[i].texel_words)
         w.pTexelBufferView = &views[i];
       else
         w.pBufferInfo = &infos[i];

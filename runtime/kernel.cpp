@@ -6,9 +6,9 @@
 namespace ptn::rt {
 
 VkDescriptorType descriptor_type(const BindingInfo& b) {
-  return b.texel_floats ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER
-         : b.uniform    ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  return b.texel_words ? VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER
+         : b.uniform   ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                       : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
 Kernel::Kernel(Context& context, const ShaderCode& code, KernelSpec spec)

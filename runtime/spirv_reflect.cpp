@@ -48,6 +48,8 @@ enum : std::uint32_t {
   DimBuffer = 5,
   FormatRgba32f = 1,
   FormatR32f = 3,
+  FormatRgba32ui = 30,
+  FormatR32ui = 33,
 };
 
 struct Type {
@@ -178,17 +180,22 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     if (ptr == m.types.end() || ptr->second.op != OpTypePointer || ptr->second.operands.size() < 2)
       throw fail("variable %" + std::to_string(v.id) + " has no pointer type");
     const std::uint32_t block = ptr->second.operands[1];
-    std::uint32_t texel_floats = 0;
+    std::uint32_t texel_words = 0;
+    bool texel_uint = false;
     if (v.storage == StorageUniformConstant) {
-      // An imageBuffer declared r32f or rgba32f is the one opaque binding this runtime knows.
+      // A buffer image of 32-bit floats or words is the one opaque binding this runtime knows.
       auto image = m.types.find(block);
       const bool buffer_image = image != m.types.end() && image->second.op == OpTypeImage &&
                                 image->second.operands.size() >= 7 && image->second.operands[1] == DimBuffer;
       const std::uint32_t format = buffer_image ? image->second.operands[6] : 0;
-      texel_floats = format == FormatRgba32f ? 4 : format == FormatR32f ? 1 : 0;
-      if (!texel_floats)
-        throw fail("variable %" + std::to_string(v.id) +
-                   ": the only opaque type supported is imageBuffer, declared r32f or rgba32f");
+      texel_words = format == FormatRgba32f || format == FormatRgba32ui ? 4
+                    : format == FormatR32f || format == FormatR32ui     ? 1
+                                                                        : 0;
+      texel_uint = format == FormatRgba32ui || format == FormatR32ui;
+      if (!texel_words)
+        throw fail(
+            "variable %" + std::to_string(v.id) +
+            ": the only opaque types supported are imageBuffer (r32f, rgba32f) and uimageBuffer (r32ui, rgba32ui)");
     }
     if (v.storage == StoragePushConstant) {
       auto size = type_size(m, block);
@@ -206,7 +213,8 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
     b.name = !var_name.empty() && var_name[0] != '_' ? var_name : m.names[block];
     const bool buffer_block = m.decorations[block].count(DecBufferBlock) > 0;
     b.uniform = v.storage == StorageUniform && !buffer_block;
-    b.texel_floats = texel_floats;
+    b.texel_words = texel_words;
+    b.texel_uint = texel_uint;
     b.writable = !b.uniform && !decs.count(DecNonWritable) && !all_members_have(m, block, DecNonWritable);
     b.readable = !decs.count(DecNonReadable) && !all_members_have(m, block, DecNonReadable);
     out.bindings.push_back(b);
@@ -220,7 +228,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
       continue;
     }
     BindingInfo& first = merged.back();
-    if (first.uniform != b.uniform || first.texel_floats != b.texel_floats)
+    if (first.uniform != b.uniform || first.texel_words != b.texel_words || first.texel_uint != b.texel_uint)
       throw fail("binding " + std::to_string(b.binding) + " is declared as two kinds of buffer");
     first.readable = first.readable || b.readable;
     first.writable = first.writable || b.writable;

@@ -15,11 +15,12 @@ struct BindingInfo {
   std::uint32_t binding = 0;
   std::string name;      // the block's instance name, else its type name
   bool uniform = false;  // uniform block (else storage buffer)
-  // An imageBuffer (a storage texel buffer): its floats per texel, 1 (r32f) or 4
-  // (rgba32f); 0 for buffer blocks.
-  std::uint32_t texel_floats = 0;
-  bool readable = true;  // false: declared writeonly
-  bool writable = true;  // false: declared readonly
+  // An imageBuffer or uimageBuffer (a storage texel buffer): its 32-bit words per texel,
+  // 1 (r32f, r32ui) or 4 (rgba32f, rgba32ui); 0 for buffer blocks.
+  std::uint32_t texel_words = 0;
+  bool texel_uint = false;  // r32ui or rgba32ui
+  bool readable = true;     // false: declared writeonly
+  bool writable = true;     // false: declared readonly
 };
 
 struct ShaderInterface {

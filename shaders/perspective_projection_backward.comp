@@ -3,11 +3,11 @@
 // Volume gradient of the projection: each pixel's gradient goes to its argmax
 // sample, spread over that sample's eight trilinear corners.
 //
-// A scatter into exact integer sums, in two passes (kPass). Pass 0, one invocation
-// per pixel, adds each corner's contribution as a fixed-point number (units of
+// A scatter into exact integer sums, in two passes. This one, one invocation per
+// pixel, adds each corner's contribution as a fixed-point number (units of
 // 2^-64, 96 bits, positive and negative parts apart) with 32-bit integer atomics
-// and explicit carries; pass 1, one invocation per voxel, rounds each sum to a
-// float once. Integer sums do not depend on the order of the additions, so the
+// and explicit carries; then perspective_projection_backward_resolve rounds each
+// sum to a float once. Integer sums do not depend on the order of the additions, so the
 // result is bit-identical run after run, whatever the workgroup or subgroup size
 // or the device; and every float contribution of magnitude 2^-41 or more is
 // added exactly (smaller ones lose less than 2^-64).
@@ -20,8 +20,6 @@
 #include "kernel.glsl"
 #include "perspective_projection_backward.h"
 
-layout(constant_id = 3) const uint kPass = 0;  // 0: scatter into the sums; 1: resolve them (same bindings)
-
 PTN_PUSH(PerspectiveProjectionBackwardPush)
 layout(binding = 0) readonly buffer GradSilhouettes { float grad_silhouettes[]; };
 layout(binding = 1) readonly buffer Argmax { uint argmax[]; };
@@ -30,7 +28,6 @@ layout(binding = 2) readonly buffer Cameras { float cameras[]; };
 // then the negative part's; after all voxels, one word set when a gradient was not
 // finite (or 2^31 or more). A top word reaching bit 31 means the sum overflowed.
 layout(binding = 3) buffer Sums { uint sums[]; };
-layout(binding = 4) buffer GradVolume { float grad_volume[]; };
 
 const float kTwo32 = 4294967296.0;
 
@@ -55,7 +52,7 @@ void add_exact(uint at, float m) {
   if (y2 != 0u) atomicAdd(sums[at + 2u], y2);
 }
 
-void scatter() {
+void main() {
   const PerspectiveGrid g = pc.p.grid;
   const uint image = PTN_GROUP_ID.y;  // object * K + view
   vec4 rows[3];  // read before any branch, where a uniform read stays one read
@@ -88,34 +85,4 @@ void scatter() {
     const vec3 w = mix(1.0 - f, f, bvec3(up));
     add_exact(6u * (base + uint((q.x * n.y + q.y) * n.z + q.z)) + half_, abs(grad) * (w.x * (w.y * w.z)));
   }
-}
-
-void resolve() {
-  const PerspectiveGrid g = pc.p.grid;
-  const uint total = pc.p.objects * g.depth * g.height * g.width;
-  const bool not_finite = sums[6u * total] != 0u;  // read before any branch: one read
-  const uint voxel = PTN_GLOBAL_ID.x;  // over all objects
-  if (voxel >= total) return;
-  const uvec3 pos = uvec3(sums[6u * voxel], sums[6u * voxel + 1u], sums[6u * voxel + 2u]);
-  const uvec3 neg = uvec3(sums[6u * voxel + 3u], sums[6u * voxel + 4u], sums[6u * voxel + 5u]);
-  float value;
-  if (not_finite || ((pos.z | neg.z) & 0x80000000u) != 0u) {
-    value = uintBitsToFloat(0x7fc00000u);  // NaN
-  } else {
-    // pos - neg exactly (with borrows), as sign and magnitude, then rounded to float.
-    const bool negative = pos.z != neg.z ? pos.z < neg.z : pos.y != neg.y ? pos.y < neg.y : pos.x < neg.x;
-    const uvec3 a = negative ? neg : pos, b = negative ? pos : neg;
-    uint borrow0, borrow1, borrow2;
-    const uint d0 = usubBorrow(a.x, b.x, borrow0);
-    const uint d1 = usubBorrow(usubBorrow(a.y, b.y, borrow1), borrow0, borrow2);
-    const uint d2 = a.z - b.z - borrow1 - borrow2;
-    const float m = float(d2) + (float(d1) + float(d0) / kTwo32) / kTwo32;
-    value = negative ? -m : m;
-  }
-  grad_volume[voxel] = pc.p.accumulate != 0u ? grad_volume[voxel] + value : value;
-}
-
-void main() {
-  if (kPass == 0u) scatter();
-  else resolve();
 }

@@ -59,7 +59,8 @@ void BM_perspective_projection_forward(benchmark::State& state) {
 }
 BENCHMARK(BM_perspective_projection_forward)->Apply(ptn::bench::repeated);
 
-void BM_perspective_projection_backward(benchmark::State& state) {
+// The whole backward, or (`only`) its resolve pass alone.
+void BM_perspective_projection_backward(benchmark::State& state, const char* only) {
   Setup s;
   {
     rt::Graph forward(s.ctx);  // the argmax the backward reads
@@ -68,9 +69,10 @@ void BM_perspective_projection_backward(benchmark::State& state) {
   }
   rt::Graph graph(s.ctx);
   nn::perspective_projection_backward(graph, s.grad_silhouettes, s.argmax, s.cameras, s.grid, s.scratch, s.grad_volume);
-  bench::run_timed(state, graph);
+  bench::run_timed(state, graph, only);
 }
-BENCHMARK(BM_perspective_projection_backward)->Apply(ptn::bench::repeated);
+BENCHMARK_CAPTURE(BM_perspective_projection_backward, all, "")->Apply(ptn::bench::repeated);
+BENCHMARK_CAPTURE(BM_perspective_projection_backward, resolve, "(resolve)")->Apply(ptn::bench::repeated);
 
 // Both in one graph, as a training step runs them (the target: 50 ms on lavapipe).
 void BM_perspective_projection_forward_backward(benchmark::State& state) {

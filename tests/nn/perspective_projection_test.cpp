@@ -292,6 +292,30 @@ TEST_F(PerspectiveProjectionTest, DeviceBackwardMatchesFiniteDifferences) {
 
 bool same_bits(const void* a, const void* b, std::size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
+// The resolve's CPU build (rgba32ui texels of the sums) and its storage build, which a
+// texel-buffer limit of 1 forces here, round the same sums to the same floats.
+TEST_F(PerspectiveProjectionTest, ResolveBuildsGiveTheSameBits) {
+  const Problem p = problem({2, 1, 16, 16, 16}, 4, CameraPreset::Contained, 12, 16, 16, 10);
+  const auto grad = random_floats(nn::numel(p.images()), 11);
+  const auto initial = random_floats(nn::numel(p.volume), 12);
+  std::vector<float> texel[2];
+  {
+    Device dev(ctx(), p);
+    dev.forward();
+    texel[0] = dev.backward(grad);
+    texel[1] = dev.backward(grad, true, initial);
+  }
+  lower_limits("texel_buffer_elements=1");
+  Device dev(ctx(), p);
+  dev.forward();
+  const std::vector<float> storage[2] = {dev.backward(grad), dev.backward(grad, true, initial)};
+  for (int accumulate : {0, 1}) {
+    SCOPED_TRACE(accumulate ? "accumulate" : "overwrite");
+    EXPECT_TRUE(same_bits(texel[accumulate].data(), storage[accumulate].data(), storage[accumulate].size() * 4));
+    EXPECT_GT(std::count_if(texel[accumulate].begin(), texel[accumulate].end(), [](float x) { return x != 0; }), 100);
+  }
+}
+
 TEST_F(PerspectiveProjectionTest, ForwardAndBackwardAreBitIdenticalRunAfterRun) {
   const Problem p = problem({6, 1, 32, 32, 32}, 24, CameraPreset::Contained, 32, 32, 32, 21);
   const auto grad = random_floats(nn::numel(p.images()), 22);

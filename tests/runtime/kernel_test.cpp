@@ -32,10 +32,21 @@ TEST(Reflect, AxpyInterface) {
 TEST(Reflect, StreamCpuBuildBindsInputsAsTexelBuffers) {
   const rt::ShaderInterface i = rt::reflect(shaders::axpy_cpu.span(), "axpy_cpu");
   ASSERT_EQ(i.bindings.size(), 3u);
-  EXPECT_EQ(i.bindings[0].texel_floats, 4u);
-  EXPECT_EQ(i.bindings[1].texel_floats, 4u);
-  EXPECT_EQ(i.bindings[2].texel_floats, 0u);
+  EXPECT_EQ(i.bindings[0].texel_words, 4u);
+  EXPECT_EQ(i.bindings[1].texel_words, 4u);
+  EXPECT_EQ(i.bindings[2].texel_words, 0u);
   EXPECT_FALSE(i.bindings[2].readable);
+}
+
+// The projection resolve's CPU build reads its sums as rgba32ui texels (uint views).
+TEST(Reflect, UintTexelBuffersAreWordTexels) {
+  const rt::ShaderInterface i = rt::reflect(shaders::perspective_projection_backward_resolve_cpu.span(), "resolve");
+  ASSERT_EQ(i.bindings.size(), 4u);
+  EXPECT_EQ(i.bindings[0].texel_words, 4u);
+  EXPECT_TRUE(i.bindings[0].texel_uint);
+  EXPECT_EQ(i.bindings[1].texel_words, 0u);  // the flag, a storage buffer
+  EXPECT_EQ(i.bindings[2].texel_words, 4u);
+  EXPECT_FALSE(i.bindings[2].texel_uint);
 }
 
 TEST(Reflect, ReduceSumInterface) {
@@ -51,12 +62,12 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
   ASSERT_EQ(s.bindings.size(), 4u);
   ASSERT_EQ(t.bindings.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_EQ(s.bindings[i].texel_floats, 0u);
-    EXPECT_EQ(t.bindings[i].texel_floats, i < 2 ? 1u : 0u) << i;
+    EXPECT_EQ(s.bindings[i].texel_words, 0u);
+    EXPECT_EQ(t.bindings[i].texel_words, i < 2 ? 1u : 0u) << i;
   }
   const rt::ShaderInterface t4 = rt::reflect(shaders::conv_gather_texel4.span(), "conv_gather_texel4");
-  EXPECT_EQ(t4.bindings[0].texel_floats, 4u);
-  EXPECT_EQ(t4.bindings[1].texel_floats, 1u);
+  EXPECT_EQ(t4.bindings[0].texel_words, 4u);
+  EXPECT_EQ(t4.bindings[1].texel_words, 1u);
   EXPECT_EQ(t.bindings[0].name, "weight");
   EXPECT_FALSE(t.bindings[0].writable);
   EXPECT_TRUE(t.bindings[3].writable);
