@@ -21,14 +21,16 @@ void channels_last(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, st
   const rt::BufferView xv{x.buffer, x.offset, bytes}, yv{y.buffer, y.offset, bytes};
   check_no_overlap(op, "x", xv, "y", yv);
   rt::Context& ctx = g.context();
-  const bool wide = channels % 4 == 0 && y.offset % 16 == 0;
+  const bool texel = ctx.info().type == "CPU" && ctx.info().shader_int64 && rt::fits_texel_view(ctx.limits(), xv);
+  const std::uint32_t group = texel && channels % 8 == 0 && y.offset % 32 == 0 ? 8
+                              : channels % 4 == 0 && y.offset % 16 == 0        ? 4
+                                                                               : 1;
   rt::KernelSpec spec = elementwise_spec(ctx);
-  spec.constants = {{3, wide ? 1u : 0u}};
-  const bool texel = ctx.info().type == "CPU" && rt::fits_texel_view(ctx.limits(), xv);
+  spec.constants = {{3, group}};
   const rt::Kernel& k = ctx.kernel(texel ? shaders::channels_last_texel : shaders::channels_last, spec);
   const std::uint64_t wg = spec.workgroup[0];
-  const std::array<std::uint32_t, 3> groups{static_cast<std::uint32_t>((positions + wg - 1) / wg),
-                                            wide ? channels / 4 : channels, batch};
+  const std::array<std::uint32_t, 3> groups{static_cast<std::uint32_t>((positions + wg - 1) / wg), channels / group,
+                                            batch};
   const shader::ChannelsLastPush push{channels, static_cast<std::uint32_t>(positions)};
   g.dispatch(k, groups, {rt::in(xv), rt::out(yv)}, push, {0, 2.0 * double(bytes)}, std::move(name));
 }

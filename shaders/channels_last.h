@@ -1,7 +1,7 @@
 // Push constants of channels_last.comp: y[b][s][c] = x[b][c][s], x a [batch][channels]
 // [positions] tensor. Invocation (s, u, b) of the grid writes position s of object b,
-// channels 4u .. 4u + 3 (kWide: channels a multiple of 4) or channel u: no index needs a
-// division, which lavapipe runs once per lane.
+// channels kGroup u .. kGroup u + kGroup - 1 (kGroup 8 or 4 where the channels are a
+// multiple of it, else 1): no index needs a division, which lavapipe runs once per lane.
 #ifndef PTN_CHANNELS_LAST_H
 #define PTN_CHANNELS_LAST_H
 #include "push_types.h"

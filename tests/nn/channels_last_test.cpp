@@ -1,5 +1,5 @@
 // channels_last against its CPU reference, in both builds (x as r32f texels on CPU
-// devices, storage loads), vec4 and float stores, and its errors.
+// devices, storage loads), u64vec4, vec4 and float stores, and its errors.
 #include "nn/channels_last.h"
 #include "nn/tensor.h"
 #include "runtime/error.h"
@@ -12,9 +12,9 @@ struct Case {
   std::uint32_t batch, channels, positions;
 };
 
-// deconv1's and deconv3's x (the paper's decoder), channels no multiple of 4 (float
-// stores), one position, one channel.
-std::vector<Case> cases() { return {{6, 512, 27}, {6, 96, 3375}, {2, 5, 7}, {3, 8, 1}, {2, 1, 9}}; }
+// deconv1's and deconv3's x (the paper's decoder), channels a multiple of 4 but not of 8
+// (vec4 stores) and of neither (float stores), one position, one channel.
+std::vector<Case> cases() { return {{6, 512, 27}, {6, 96, 3375}, {2, 12, 5}, {2, 5, 7}, {3, 8, 1}, {2, 1, 9}}; }
 
 std::vector<float> device_channels_last(rt::Context& ctx, const Case& c, const std::vector<float>& x) {
   nn::Tensor tx(ctx, {c.batch, c.channels, c.positions}, "x"), ty(ctx, {c.batch, c.positions, c.channels}, "y");
