@@ -11,10 +11,11 @@ file(GLOB PTN_NN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM PTN_NN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/camera.cpp)
 file(GLOB PTN_NN_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 # The GEMM kernels also come with texel-buffer inputs, linear_backward_weight with its
-# x as rgba32f texels, conv_col2im and channels_last with their input as r32f texels
-# (shaders/inputs.glsl); the element-wise kernels with a CPU build (shaders/stream.glsl).
+# x as rgba32f texels, conv_col2im, channels_last and the projection's forward with their
+# input as r32f texels (shaders/inputs.glsl); the element-wise kernels with a CPU build
+# (shaders/stream.glsl).
 set(PTN_NN_TEXEL_SHADERS conv_col conv_gather conv_weight_grad)
-set(PTN_NN_TEXEL1_SHADERS channels_last conv_col2im)
+set(PTN_NN_TEXEL1_SHADERS channels_last conv_col2im perspective_projection_forward)
 set(PTN_NN_TEXEL4_SHADERS linear_backward_weight)
 set(PTN_NN_STREAM_SHADERS adam activation_forward activation_backward axpy bias_grad iou losses
     perspective_projection_backward_resolve reduce_sum)

@@ -139,7 +139,11 @@ void perspective_projection_forward(rt::Graph& graph, const TensorView& volume, 
   check_shape(op.c_str(), "volume", volume, volume.shape);
   const std::uint32_t views = check_projection(op, volume.shape, cameras, grid, silhouettes, "silhouettes", argmax);
   const std::uint32_t images = volume.shape[0] * views, pixels = grid.height * grid.width;
-  const rt::Kernel& k = graph.context().kernel(shaders::perspective_projection_forward, tile_spec(graph.context()));
+  rt::Context& context = graph.context();
+  const bool texel = context.info().type == "CPU" && rt::fits_texel_view(context.limits(), volume.view);
+  const rt::Kernel& k =
+      context.kernel(texel ? shaders::perspective_projection_forward_texel : shaders::perspective_projection_forward,
+                     tile_spec(context));
   // Work as if every sample were visited: 8 multiply-adds and the position per sample;
   // bytes: the volume once, cameras, silhouettes and argmax.
   const double samples = double(images) * pixels * grid.depth;

@@ -4,12 +4,15 @@
 // trilinearly sampled volume (zero outside), with the index of the first sample
 // that attains it. One invocation per pixel; a workgroup covers a tile of one
 // (object, view)'s image, so the camera is read uniformly. Sample points are
-// computed here, never stored, and the K views of an object read one volume.
+// computed here, never stored, and the K views of an object read one volume. The
+// volume is read as r32f texels where it fits one (the _texel build, shaders/inputs.glsl):
+// on lavapipe a gather where a storage load is a loop over the lanes.
 #include "kernel.glsl"
+#include "inputs.glsl"
 #include "perspective_projection_forward.h"
 
 PTN_PUSH(PerspectiveProjectionForwardPush)
-layout(binding = 0) readonly buffer Volume { float volume[]; };
+PTN_INPUT(0, volume);
 layout(binding = 1) readonly buffer Cameras { float cameras[]; };
 layout(binding = 2) writeonly buffer Silhouettes { float silhouettes[]; };
 layout(binding = 3) writeonly buffer Argmax { uint argmax[]; };
@@ -31,10 +34,10 @@ float trilinear(uint base, vec3 v) {
   const uint W = g.width, HW = g.height * g.width;
   const uint r00 = base + lo.x * HW + lo.y * W, r01 = base + lo.x * HW + hi.y * W;
   const uint r10 = base + hi.x * HW + lo.y * W, r11 = base + hi.x * HW + hi.y * W;
-  const float s00 = w0.z * volume[r00 + lo.z] + w1.z * volume[r00 + hi.z];
-  const float s01 = w0.z * volume[r01 + lo.z] + w1.z * volume[r01 + hi.z];
-  const float s10 = w0.z * volume[r10 + lo.z] + w1.z * volume[r10 + hi.z];
-  const float s11 = w0.z * volume[r11 + lo.z] + w1.z * volume[r11 + hi.z];
+  const float s00 = w0.z * PTN_READ(volume, r00 + lo.z) + w1.z * PTN_READ(volume, r00 + hi.z);
+  const float s01 = w0.z * PTN_READ(volume, r01 + lo.z) + w1.z * PTN_READ(volume, r01 + hi.z);
+  const float s10 = w0.z * PTN_READ(volume, r10 + lo.z) + w1.z * PTN_READ(volume, r10 + hi.z);
+  const float s11 = w0.z * PTN_READ(volume, r11 + lo.z) + w1.z * PTN_READ(volume, r11 + hi.z);
   const float value = w0.x * (w0.y * s00 + w1.y * s01) + w1.x * (w0.y * s10 + w1.y * s11);
   return inside ? value : 0.0;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <tuple>
 
 #include "nn/perspective_projection.h"
 #include "tests/vk_test.h"
@@ -292,28 +293,27 @@ TEST_F(PerspectiveProjectionTest, DeviceBackwardMatchesFiniteDifferences) {
 
 bool same_bits(const void* a, const void* b, std::size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
-// The resolve's CPU build (rgba32ui texels of the sums) and its storage build, which a
-// texel-buffer limit of 1 forces here, round the same sums to the same floats.
-TEST_F(PerspectiveProjectionTest, ResolveBuildsGiveTheSameBits) {
+// The CPU devices' builds (the forward reading the volume as r32f texels, the resolve
+// the sums as rgba32ui texels) and the storage builds, which a texel-buffer limit of 1
+// forces here, give the same silhouettes, argmax and volume gradients.
+TEST_F(PerspectiveProjectionTest, TexelAndStorageBuildsGiveTheSameBits) {
   const Problem p = problem({2, 1, 16, 16, 16}, 4, CameraPreset::Contained, 12, 16, 16, 10);
   const auto grad = random_floats(nn::numel(p.images()), 11);
   const auto initial = random_floats(nn::numel(p.volume), 12);
-  std::vector<float> texel[2];
-  {
+  const auto run = [&] {
     Device dev(ctx(), p);
-    dev.forward();
-    texel[0] = dev.backward(grad);
-    texel[1] = dev.backward(grad, true, initial);
-  }
+    const Forward f = dev.forward();
+    return std::tuple{f, dev.backward(grad), dev.backward(grad, true, initial)};
+  };
+  const auto [texel, texel_grad, texel_added] = run();
   lower_limits("texel_buffer_elements=1");
-  Device dev(ctx(), p);
-  dev.forward();
-  const std::vector<float> storage[2] = {dev.backward(grad), dev.backward(grad, true, initial)};
-  for (int accumulate : {0, 1}) {
-    SCOPED_TRACE(accumulate ? "accumulate" : "overwrite");
-    EXPECT_TRUE(same_bits(texel[accumulate].data(), storage[accumulate].data(), storage[accumulate].size() * 4));
-    EXPECT_GT(std::count_if(texel[accumulate].begin(), texel[accumulate].end(), [](float x) { return x != 0; }), 100);
-  }
+  const auto [storage, storage_grad, storage_added] = run();
+  EXPECT_TRUE(same_bits(texel.silhouettes.data(), storage.silhouettes.data(), storage.silhouettes.size() * 4));
+  EXPECT_EQ(texel.argmax, storage.argmax);
+  EXPECT_GT(std::count_if(texel.silhouettes.begin(), texel.silhouettes.end(), [](float x) { return x != 0; }), 100);
+  EXPECT_TRUE(same_bits(texel_grad.data(), storage_grad.data(), storage_grad.size() * 4));
+  EXPECT_TRUE(same_bits(texel_added.data(), storage_added.data(), storage_added.size() * 4));
+  EXPECT_GT(std::count_if(texel_grad.begin(), texel_grad.end(), [](float x) { return x != 0; }), 100);
 }
 
 TEST_F(PerspectiveProjectionTest, ForwardAndBackwardAreBitIdenticalRunAfterRun) {
