@@ -151,7 +151,7 @@ void perspective_projection_forward(rt::Graph& graph, const TensorView& volume, 
   graph.dispatch(k, {tiles(k, grid), images, 1},
                  {rt::in(volume.view), rt::in(cameras.view), rt::out(silhouettes.view),
                   rt::out(rt::BufferView{argmax.buffer, argmax.offset, silhouettes.bytes()})},
-                 shader::PerspectiveProjectionForwardPush{push_grid(volume.shape, views, grid)}, work);
+                 shader::PerspectiveProjectionForwardPush{push_grid(volume.shape, views, grid)}, work, op);
 }
 
 void perspective_projection_backward(rt::Graph& graph, const TensorView& grad_silhouettes, rt::BufferView argmax,
