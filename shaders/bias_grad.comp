@@ -17,8 +17,9 @@
 //   overhead thousands of times for a handful of additions.
 // The CPU build (bias_grad_cpu, PTN_STREAM_CPU) reads dy as rgba32f texels, each a few
 // 16-byte loads where lavapipe would loop over the lanes for each float of a storage
-// load, and gives each invocation kRun consecutive slots, so a workgroup is one subgroup
-// and its barriers switch nothing. Both builds add the same vec4s in the same order: the
+// load, and gives invocation u of W = kSlots / kRun the kRun slots u, u + W, ..., so a
+// workgroup is one subgroup (at 512 bits) and each step of its lanes reads W consecutive
+// texels. Both builds add the same vec4s in the same order: the
 // same bits.
 #include "kernel.glsl"
 #include "conv_common.glsl"
@@ -83,9 +84,9 @@ void main() {
       k = wrap ? k - T : k;
     }
   }
-  // The tree: slot t += slot t + h for h = kSlots / 2, ..., 1; from h = W down the slots
-  // paired are one invocation's, then through shared memory.
-  // Constant bounds, so that both loops unroll and acc stays in registers (h = 8 >> l).
+  // The tree: slot t += slot t + h for h = kSlots / 2, ..., 1. Down to h = W the pairs
+  // are one invocation's slots, a and a + h / W, in registers (both loops with constant
+  // bounds, so that they unroll and acc stays in registers); below W through shared memory.
   [[unroll]] for (uint l = 0; l < 4u; ++l)
     [[unroll]] for (uint a = 0; a < 8u; ++a)
       if (a < (8u >> l) && (8u >> l) < kRun) acc[a] += acc[a + (8u >> l)];

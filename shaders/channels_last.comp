@@ -1,5 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#ifdef PTN_TEXEL_INPUTS
+#extension GL_ARB_gpu_shader_int64 : require
+#endif
 // y[b][s][c] = x[b][c][s] (channels_last.h); x is read as r32f texels where it fits one
 // (the _texel build, shaders/inputs.glsl), whose stores of 8 channels are u64vec4s:
 // lavapipe stores component by component and lane by lane, so 8-byte components halve
@@ -14,7 +17,6 @@ PTN_INPUT(0, x);
 layout(binding = 1) writeonly buffer Y { float y[]; };
 layout(binding = 1) writeonly buffer Y4 { vec4 y4[]; };
 #ifdef PTN_TEXEL_INPUTS
-#extension GL_ARB_gpu_shader_int64 : require
 layout(binding = 1) writeonly buffer Y8 { u64vec4 y8[]; };
 uint64_t pack2(float a, float b) { return packUint2x32(uvec2(floatBitsToUint(a), floatBitsToUint(b))); }
 #endif
