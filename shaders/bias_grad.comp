@@ -38,13 +38,21 @@ shared vec4 partial[kSlots / kRun];
 
 void store(uint c, float sum) { db[c] = (pc.p.flags & CONV_FLAG_ACCUMULATE) != 0 ? db[c] + sum : sum; }
 
-// The sum of one channel in order, one invocation per channel.
+// The sum of one channel in order, one invocation per channel, in one loop whose offset
+// steps from row (b, c) to row (b + 1, c) by a select (a nested loop over the positions
+// was slower for the linear layers' sums, one position each).
 void serial_sum() {
   const uint c = PTN_GLOBAL_ID.x, S = conv_small_size();
   if (c >= pc.p.small_c) return;
   float acc = 0.0;
-  for (uint b = 0; b < pc.p.batch; ++b)
-    for (uint s = 0; s < S; ++s) acc += dy_at((b * pc.p.small_c + c) * S + s);
+  uint at = c * S, s = 0;
+  for (uint i = 0; i < pc.p.batch * S; ++i) {
+    acc += dy_at(at);
+    ++s;
+    const bool wrap = s == S;
+    at += wrap ? (pc.p.small_c - 1u) * S + 1u : 1u;
+    s = wrap ? 0u : s;
+  }
   store(c, acc);
 }
 
