@@ -62,6 +62,23 @@ std::uint32_t lane_groups(GemmVariant v, std::uint32_t lanes, std::uint64_t m) {
   return v == GemmVariant::Lanes && lanes >= 16 && m <= 8 * (lanes / 2) ? 2 : 1;
 }
 
+// How the lanes variant shares B across its lanes (kGemmBroadcast in gemm.glsl): by
+// subgroupBroadcast on lavapipe of Mesa 25 and later, whose shuffles loop over the lanes
+// (the transposed convolutions' GEMMs 1.2-1.5x faster there, docs/benchmarks.md), by
+// subgroupShuffle elsewhere (Mesa 22.3 loops over the lanes for a broadcast);
+// PTN_GEMM_SHARE=shuffle|broadcast decides instead. Broadcast needs groups of 8 lanes, so
+// subgroups of 8 or 16.
+bool shares_by_broadcast(const rt::Context& ctx) {
+  const rt::DeviceInfo& info = ctx.info();
+  if (!info.subgroup_ballot || subgroup_workgroup(ctx) > 16) return false;
+  const char* env = std::getenv("PTN_GEMM_SHARE");
+  if (!env || !*env) return info.type == "CPU" && info.mesa_release >= 2500;
+  const std::string name = env;
+  if (name == "broadcast") return true;
+  if (name == "shuffle") return false;
+  throw rt::Error("PTN_GEMM_SHARE is \"" + name + "\"; expected shuffle or broadcast");
+}
+
 rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, std::uint64_t m, std::uint64_t n,
                          std::uint64_t k, const Epilogue& e) {
   rt::KernelSpec spec;
@@ -73,11 +90,10 @@ rt::KernelSpec gemm_spec(const rt::Context& ctx, GemmVariant v, ALayout layout, 
     const bool lanes = v == GemmVariant::Lanes;
     const std::uint32_t size = subgroup_workgroup(ctx);
     spec.workgroup = {size, 1, 1};
-    spec.constants = {{3, variant_constant(v)},
-                      {4, 1},
-                      {5, lanes ? layout : kAScalar},
-                      {6, lanes && wide(n) ? 1u : 0u},
-                      {7, lane_groups(v, size, m)}};
+    const std::uint32_t broadcast = lanes && shares_by_broadcast(ctx) ? 1 : 0;
+    spec.constants = {{3, variant_constant(v)},       {4, 1},
+                      {5, lanes ? layout : kAScalar}, {6, lanes && wide(n) ? 1u : 0u},
+                      {7, lane_groups(v, size, m)},   {12, broadcast}};
     spec.shared_memory = 2 * sizeof(float);
   }
   Epilogue parts = e;

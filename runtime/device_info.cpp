@@ -1,6 +1,7 @@
 #include "runtime/device_info.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "runtime/error.h"
@@ -71,6 +72,7 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   info.type = type_name(base.deviceType);
   info.driver = has_driver ? std::string(driver.driverName) + " (" + driver.driverInfo + ")"
                            : "driver version " + std::to_string(base.driverVersion);
+  if (has_driver) info.mesa_release = parse_mesa_release(driver.driverInfo);
   // llvmpipe's gallivm ends any shader loop after 65535 iterations (LP_MAX_TGSI_LOOP_ITERATIONS).
   const bool llvmpipe =
       (has_driver && driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) || info.name.find("llvmpipe") != std::string::npos;
@@ -103,6 +105,8 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   info.shader_int64 = features.shaderInt64 == VK_TRUE;
   info.subgroup_shuffle = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
                           (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_SHUFFLE_BIT);
+  info.subgroup_ballot = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                         (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_BALLOT_BIT);
   info.timestamp_period_ns = l.timestampPeriod;
 
   // The compute queue: prefer a family without graphics (async compute), else any with compute.
@@ -125,6 +129,12 @@ DeviceInfo query_device_info(VkPhysicalDevice device, std::uint32_t index, std::
   for (std::uint32_t i = 0; i < mem.memoryHeapCount; ++i)
     info.heaps.push_back({mem.memoryHeaps[i].size, (mem.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) != 0});
   return info;
+}
+
+std::uint32_t parse_mesa_release(const std::string& driver_info) {
+  unsigned major = 0, minor = 0;
+  if (std::sscanf(driver_info.c_str(), "Mesa %u.%u", &major, &minor) != 2 || major > 999 || minor > 99) return 0;
+  return major * 100 + minor;
 }
 
 std::string describe(const DeviceInfo& info) {

@@ -104,6 +104,8 @@ void Kernel::check_limits(const Context& context) const {
     fail("uses subgroup arithmetic, which this device does not support in compute shaders");
   if (interface_.uses_subgroup_shuffle && !context.info().subgroup_shuffle)
     fail("uses subgroup shuffles, which this device does not support in compute shaders");
+  if (interface_.uses_subgroup_ballot && !context.info().subgroup_ballot)
+    fail("uses subgroup broadcasts, which this device does not support in compute shaders");
   if (interface_.push_constant_size < kDispatchBaseSize)
     fail("declares no push block with DispatchBase (use PTN_PUSH or PTN_PUSH_NONE from kernel.glsl)");
   if (interface_.push_constant_size > l.max_push_constants)

@@ -44,6 +44,7 @@ enum : std::uint32_t {
   ModeLocalSize = 17,
   ExecutionModelGLCompute = 5,
   CapGroupNonUniformArithmetic = 63,
+  CapGroupNonUniformBallot = 64,
   CapGroupNonUniformShuffle = 65,
   DimBuffer = 5,
   FormatRgba32f = 1,
@@ -150,6 +151,7 @@ ShaderInterface reflect(std::span<const std::uint32_t> words, const std::string&
       case OpCapability:
         if (at(0) == CapGroupNonUniformArithmetic) out.uses_subgroup_arithmetic = true;
         if (at(0) == CapGroupNonUniformShuffle) out.uses_subgroup_shuffle = true;
+        if (at(0) == CapGroupNonUniformBallot) out.uses_subgroup_ballot = true;
         break;
       case OpTypeInt:
       case OpTypeFloat:

@@ -30,6 +30,7 @@ struct ShaderInterface {
   std::set<std::uint32_t> spec_ids;                  // SpecId decorations present
   bool uses_subgroup_arithmetic = false;
   bool uses_subgroup_shuffle = false;
+  bool uses_subgroup_ballot = false;  // subgroupBroadcast and friends
 };
 
 // Throws Error (naming `shader_name`) when the words are not a compute shader it can read.

@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_shuffle : require
 // col[(lc, tap)][(b, s)] = sum_sc W[sc][lc][tap] * small[b][sc][s]: the first half of
 // conv2d backward-data and conv_transpose3d forward (conv_col2im sums the taps).

@@ -1,5 +1,5 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_shuffle, declares A with
+// The including shader enables GL_KHR_shader_subgroup_shuffle and _ballot, declares A with
 // PTN_INPUT_A (inputs.glsl) and its name as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
@@ -40,6 +40,9 @@ layout(constant_id = 6) const bool kGemmWide = false;
 // over the same rows: 2 where M fills no more than half of 8 x lanes rows (M = 64 at 16
 // lanes), which would otherwise leave half the lanes computing rows past M.
 layout(constant_id = 7) const uint kGemmGroups = 1;
+// How the lanes variant shares B across its lanes: false subgroupShuffle, true
+// subgroupBroadcast (gemm_share8).
+layout(constant_id = 12) const bool kGemmBroadcast = false;
 
 // A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
 float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
@@ -89,13 +92,28 @@ uint gemm_group() { return gl_LocalInvocationID.x / gemm_group_lanes(); }
 
 // B(k, n0 + j) for j < 8, uniform within a group: the group's lane j computes and loads
 // its column's value (so the index math runs once, vectorised across lanes), then every
-// lane of the group receives all 8 by shuffles. Needs 8 lanes or more per group. Not
-// subgroupBroadcast: lavapipe runs each one as a loop over the lanes for the first active
-// one, 3x the time of a shuffle (BM_ShareB), and they were the largest cost left in the
-// GEMMs. The shuffles' lanes are constants, one shuffle per group, and each lane selects
-// its group's: a lane index that differs between lanes would make lavapipe loop.
+// lane of the group receives all 8 from the others. Needs 8 lanes or more per group. Which
+// exchange is cheap depends on lavapipe's release (BM_ShareB): Mesa 22.3 runs a
+// subgroupBroadcast as a loop over the lanes for the first active one (3x the time of a
+// shuffle, and they were the largest cost left in the GEMMs) and a subgroupShuffle with a
+// constant lane as one permute; Mesa 25.0 the other way round, so kGemmBroadcast picks.
+// Each group has its own exchange with constant lanes, and each lane selects its group's:
+// a lane index that differs between lanes would make lavapipe loop. subgroupBroadcast takes
+// a compile-time constant lane, so GEMM_BROADCAST is written out for each j, and it needs
+// groups of exactly 8 lanes where there are two (the second group's lane j is 8 + j).
+#define GEMM_BROADCAST(j)                            \
+  b[j] = subgroupBroadcast(v, j);                    \
+  if (kGemmGroups == 2) {                            \
+    const float other = subgroupBroadcast(v, 8 + j); \
+    b[j] = group == 1 ? other : b[j];                \
+  }
 void gemm_share8(float v, out float b[8]) {
   const uint group = gemm_group();
+  if (kGemmBroadcast) {
+    GEMM_BROADCAST(0) GEMM_BROADCAST(1) GEMM_BROADCAST(2) GEMM_BROADCAST(3)
+    GEMM_BROADCAST(4) GEMM_BROADCAST(5) GEMM_BROADCAST(6) GEMM_BROADCAST(7)
+    return;
+  }
   for (uint j = 0; j < 8; ++j) {
     b[j] = subgroupShuffle(v, j);
     for (uint g = 1; g < kGemmGroups; ++g) {

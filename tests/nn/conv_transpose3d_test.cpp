@@ -1,5 +1,6 @@
 // conv_transpose3d forward and backward against the double-precision reference,
 // for both GEMM variants; finite-difference checks of the reference; determinism.
+#include <cstdlib>
 #include <cstring>
 
 #include "nn/conv_transpose3d.h"
@@ -41,6 +42,34 @@ std::vector<Case> cases() {
 
 class ConvTranspose3dTest : public VkTest {
  protected:
+  // y, dx and dw of case `c` with the default variant, run as graph `g` (which keeps the
+  // profile).
+  std::vector<std::vector<float>> outputs(const Case& c, rt::Graph& g) {
+    const nn::Shape ys = nn::conv_transpose3d_output_shape(c.x, c.w, c.p);
+    const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
+    const auto b = random_floats(c.w[1], 3), dy = random_floats(nn::numel(ys), 4);
+    nn::Tensor tx(ctx(), c.x, "x"), tw(ctx(), c.w, "w"), tb(ctx(), {c.w[1]}, "b"), ty(ctx(), ys, "y");
+    nn::Tensor tdy(ctx(), ys, "dy"), tdx(ctx(), c.x, "dx"), tdw(ctx(), c.w, "dw");
+    ctx().upload(tx.buffer(), x);
+    ctx().upload(tw.buffer(), w);
+    ctx().upload(tb.buffer(), b);
+    ctx().upload(tdy.buffer(), dy);
+    nn::conv_transpose3d_forward(g, tx, tw, tb, ty, c.p);
+    nn::conv_transpose3d_backward_data(g, tdy, tw, tdx, c.p);
+    nn::conv_transpose3d_backward_weight(g, tx, tdy, tdw, {}, c.p);
+    g.run();
+    return {ctx().download<float>(ty.buffer()), ctx().download<float>(tdx.buffer()),
+            ctx().download<float>(tdw.buffer())};
+  }
+  static void expect_same_bits(const std::vector<std::vector<float>>& a, const std::vector<std::vector<float>>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t t = 0; t < a.size(); ++t) {
+      SCOPED_TRACE("y dx dw " + std::to_string(t));
+      ASSERT_EQ(a[t].size(), b[t].size());
+      EXPECT_EQ(std::memcmp(a[t].data(), b[t].data(), a[t].size() * sizeof(float)), 0);
+    }
+  }
+
   void check_case(const Case& c, nn::GemmVariant variant) {
     SCOPED_TRACE("x " + nn::to_string(c.x) + " w " + nn::to_string(c.w) + " variant " +
                  std::to_string(static_cast<int>(variant)));
@@ -104,20 +133,8 @@ TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
   bool want_padded = true;  // the first case's backward-data (162 columns, rows of 8 KiB)
   bool want_blocks = true;  // the second case's columns: blocks of 32 floats for 5 x 6 entries
   auto run = [&](const Case& c) {
-    const nn::Shape ys = nn::conv_transpose3d_output_shape(c.x, c.w, c.p);
-    const auto x = random_floats(nn::numel(c.x), 1), w = random_floats(nn::numel(c.w), 2, -0.2f, 0.2f);
-    const auto b = random_floats(c.w[1], 3), dy = random_floats(nn::numel(ys), 4);
-    nn::Tensor tx(ctx(), c.x, "x"), tw(ctx(), c.w, "w"), tb(ctx(), {c.w[1]}, "b"), ty(ctx(), ys, "y");
-    nn::Tensor tdy(ctx(), ys, "dy"), tdx(ctx(), c.x, "dx"), tdw(ctx(), c.w, "dw");
-    ctx().upload(tx.buffer(), x);
-    ctx().upload(tw.buffer(), w);
-    ctx().upload(tb.buffer(), b);
-    ctx().upload(tdy.buffer(), dy);
     rt::Graph g(ctx());
-    nn::conv_transpose3d_forward(g, tx, tw, tb, ty, c.p);
-    nn::conv_transpose3d_backward_data(g, tdy, tw, tdx, c.p);
-    nn::conv_transpose3d_backward_weight(g, tx, tdy, tdw, {}, c.p);
-    g.run();
+    const auto out = outputs(c, g);
     bool padded = false;
     double col2im_bytes = 0;
     for (const rt::NodeProfile& n : g.profile()) {
@@ -127,23 +144,38 @@ TEST_F(ConvTranspose3dTest, BuildsGiveTheSameBits) {
     EXPECT_EQ(padded, &c == &all.front() && want_padded);
     if (&c == &all[1]) {  // 24 x 125 rows of 216 columns, plain or in 600 x 36 blocks
       const double columns = want_blocks ? 600.0 * 36 * 32 * 4 : 3000.0 * 216 * 4;
-      EXPECT_EQ(col2im_bytes, columns + 4.0 * nn::numel(ys));
+      EXPECT_EQ(col2im_bytes, columns + 4.0 * out[0].size());  // and y
     }
-    return std::vector{ctx().download<float>(ty.buffer()), ctx().download<float>(tdx.buffer()),
-                       ctx().download<float>(tdw.buffer())};
+    return out;
   };
   std::vector<std::vector<std::vector<float>>> results;
   for (const Case& c : all) results.push_back(run(c));
   want_padded = want_blocks = false;
   lower_limits("texel_buffer_elements=1");
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto storage = run(all[i]);
-    for (std::size_t t = 0; t < storage.size(); ++t) {
-      SCOPED_TRACE("case " + std::to_string(i) + ", y dx dw " + std::to_string(t));
-      ASSERT_EQ(results[i][t].size(), storage[t].size());
-      EXPECT_EQ(std::memcmp(results[i][t].data(), storage[t].data(), storage[t].size() * sizeof(float)), 0);
-    }
+    SCOPED_TRACE("case " + std::to_string(i));
+    expect_same_bits(results[i], run(all[i]));
   }
+}
+
+// The lanes variant shares B across its lanes by shuffles or by broadcasts (PTN_GEMM_SHARE;
+// by broadcasts on Mesa 25's lavapipe): the same values, so the same bits.
+TEST_F(ConvTranspose3dTest, BroadcastAndShuffleGiveTheSameBits) {
+  const auto run = [&](const char* share, const Case& c) {
+    ::setenv("PTN_GEMM_SHARE", share, 1);
+    struct Unset {
+      ~Unset() { ::unsetenv("PTN_GEMM_SHARE"); }
+    } unset;
+    rt::Graph g(ctx());
+    return outputs(c, g);
+  };
+  const std::vector<Case> all = cases();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i));
+    expect_same_bits(run("shuffle", all[i]), run("broadcast", all[i]));
+  }
+  EXPECT_NE(error_of([&] { run("fast", all[0]); }).find("PTN_GEMM_SHARE is \"fast\"; expected shuffle or broadcast"),
+            std::string::npos);
 }
 
 TEST(ConvTranspose3dReference, OutputShapesFollowPyTorch) {

@@ -73,6 +73,7 @@ TEST(Reflect, TexelBuildBindsItsInputsAsTexelBuffers) {
   EXPECT_TRUE(t.bindings[3].writable);
   EXPECT_EQ(s.push_constant_size, t.push_constant_size);
   EXPECT_TRUE(t.uses_subgroup_shuffle);  // B is shared across the lanes
+  EXPECT_TRUE(t.uses_subgroup_ballot);   // or broadcast
   EXPECT_FALSE(t.uses_subgroup_arithmetic);
 }
 

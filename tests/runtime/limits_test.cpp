@@ -8,6 +8,7 @@
 #include "nn/linear.h"
 #include "nn/reduce_sum.h"
 #include "ptn_nn_shaders.h"
+#include "runtime/device_info.h"
 #include "runtime/dispatch_split.h"
 #include "runtime/error.h"
 #include "runtime/loader.h"
@@ -140,6 +141,19 @@ TEST(Limits, LavapipeUsesTheVectorWidthAsked) {
   }
   if (!width) GTEST_SKIP() << "no AVX-512 and no LP_NATIVE_VECTOR_WIDTH: lavapipe's own default";
   EXPECT_NE(ctx.info().name.find(std::string(width) + " bits"), std::string::npos) << ctx.info().name;
+}
+
+// Kernels pick variants by lavapipe's Mesa release (nn/conv_gemm.cpp), read from driverInfo.
+TEST(Limits, MesaReleaseFromDriverInfo) {
+  EXPECT_EQ(rt::parse_mesa_release("Mesa 22.3.6 (LLVM 15.0.6)"), 2203u);
+  EXPECT_EQ(rt::parse_mesa_release("Mesa 25.0.7-2~bpo12+1 (LLVM 15.0.6)"), 2500u);
+  EXPECT_EQ(rt::parse_mesa_release("Mesa 24.10"), 2410u);
+  EXPECT_EQ(rt::parse_mesa_release("550.54.14"), 0u);
+  EXPECT_EQ(rt::parse_mesa_release("Mesa devel"), 0u);
+  EXPECT_EQ(rt::parse_mesa_release(""), 0u);
+  rt::Context ctx(lowered(""));
+  if (ctx.info().name.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "not lavapipe";
+  EXPECT_GE(ctx.info().mesa_release, 2000u) << ctx.info().driver;
 }
 
 // With at most 10 loop iterations per invocation, a 100-long dot product runs in
