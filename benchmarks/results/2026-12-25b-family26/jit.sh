@@ -5,18 +5,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
-scripts/install-packages.sh linux-perf gdb curl
+scripts/install-packages.sh linux-perf gdb
 mesa=$(mktemp -d)
 out=$(mktemp -d)
 trap 'rm -rf "$mesa" "$out"' EXIT
-pool=http://deb.debian.org/debian/pool/main
-for deb in m/mesa/mesa-vulkan-drivers_25.0.7-2~bpo12+1_amd64.deb libd/libdrm/libdrm2_2.4.123-1~bpo12+1_amd64.deb \
-  libd/libdrm/libdrm-amdgpu1_2.4.123-1~bpo12+1_amd64.deb; do
-  curl -sf -o "$mesa/p.deb" "$pool/$deb" && dpkg-deb -x "$mesa/p.deb" "$mesa"
-done
+benchmarks/fetch_mesa25.sh "$mesa"
 lib=$mesa/usr/lib/x86_64-linux-gnu
-echo "{\"ICD\": {\"api_version\": \"1.4.305\", \"library_path\": \"$lib/libvulkan_lvp.so\"}, \"file_format_version\": \"1.0.0\"}" \
-  > "$mesa/lvp.json"
 grep -m1 'cpu family' /proc/cpuinfo; grep -m1 '^model' /proc/cpuinfo; date -u
 for version in 22 25; do
   env=(); [ $version = 25 ] && env=(env VK_ICD_FILENAMES="$mesa/lvp.json" LD_LIBRARY_PATH="$lib")

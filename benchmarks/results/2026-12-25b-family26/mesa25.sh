@@ -11,17 +11,11 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 before=$1
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPETITIONS=3
-scripts/install-packages.sh python3-torch libopenblas0-pthread curl
+scripts/install-packages.sh python3-torch libopenblas0-pthread
 mesa=$(mktemp -d)
 trap 'rm -rf "$mesa"' EXIT
-pool=http://deb.debian.org/debian/pool/main
-for deb in m/mesa/mesa-vulkan-drivers_25.0.7-2~bpo12+1_amd64.deb libd/libdrm/libdrm2_2.4.123-1~bpo12+1_amd64.deb \
-  libd/libdrm/libdrm-amdgpu1_2.4.123-1~bpo12+1_amd64.deb; do
-  curl -sf -o "$mesa/p.deb" "$pool/$deb" && dpkg-deb -x "$mesa/p.deb" "$mesa"
-done
+benchmarks/fetch_mesa25.sh "$mesa"
 lib=$mesa/usr/lib/x86_64-linux-gnu
-echo "{\"ICD\": {\"api_version\": \"1.4.305\", \"library_path\": \"$lib/libvulkan_lvp.so\"}, \"file_format_version\": \"1.0.0\"}" \
-  > "$mesa/lvp.json"
 on() {  # on 22|25 COMMAND...: runs COMMAND on that Mesa's lavapipe
   local version=$1
   shift
