@@ -21,7 +21,7 @@ void channels_last(rt::Graph& g, std::uint32_t batch, std::uint32_t channels, st
   const rt::BufferView xv{x.buffer, x.offset, bytes}, yv{y.buffer, y.offset, bytes};
   check_no_overlap(op, "x", xv, "y", yv);
   rt::Context& ctx = g.context();
-  const bool texel = ctx.info().type == "CPU" && ctx.info().shader_int64 && rt::fits_texel_view(ctx.limits(), xv);
+  const bool texel = ctx.info().shader_int64 && cpu_reads_texels(ctx, xv);  // its u64vec4 stores
   const std::uint32_t group = texel && channels % 8 == 0 && y.offset % 32 == 0 ? 8
                               : channels % 4 == 0 && y.offset % 16 == 0        ? 4
                                                                                : 1;

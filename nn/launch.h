@@ -70,6 +70,12 @@ inline StridedGroups strided_groups(const char* op, const rt::Context& context, 
   return {static_cast<std::uint32_t>(groups), static_cast<std::uint32_t>(groups * wg)};
 }
 
+// Whether a kernel's CPU build, which reads `view` as texel buffers, runs: on CPU devices
+// (lavapipe loads a texel without its loop over the lanes), where the view fits one.
+inline bool cpu_reads_texels(const rt::Context& context, const rt::BufferView& view) {
+  return context.info().type == "CPU" && rt::fits_texel_view(context.limits(), view);
+}
+
 // Invocations of a workgroup that is one subgroup (the lanes kernels for CPU devices), at
 // most 64 and the device's maximum.
 inline std::uint32_t subgroup_workgroup(const rt::Context& context) {

@@ -140,7 +140,7 @@ void perspective_projection_forward(rt::Graph& graph, const TensorView& volume, 
   const std::uint32_t views = check_projection(op, volume.shape, cameras, grid, silhouettes, "silhouettes", argmax);
   const std::uint32_t images = volume.shape[0] * views, pixels = grid.height * grid.width;
   rt::Context& context = graph.context();
-  const bool texel = context.info().type == "CPU" && rt::fits_texel_view(context.limits(), volume.view);
+  const bool texel = cpu_reads_texels(context, volume.view);
   const rt::Kernel& k =
       context.kernel(texel ? shaders::perspective_projection_forward_texel : shaders::perspective_projection_forward,
                      tile_spec(context));
