@@ -10,7 +10,7 @@ here=benchmarks/results/2026-12-25b-family26
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 mesa=$(mktemp -d)
 trap 'rm -rf "$mesa"' EXIT
-benchmarks/fetch_mesa25.sh "$mesa"
+scripts/fetch-mesa25.sh "$mesa"
 lib=$mesa/usr/lib/x86_64-linux-gnu
 rm -rf /tmp/demo25 /tmp/demo22
 (export VK_ICD_FILENAMES="$mesa/lvp.json" LD_LIBRARY_PATH="$lib" PTN_DEMO_DIR=/tmp/demo25

@@ -9,7 +9,7 @@ scripts/install-packages.sh linux-perf gdb
 mesa=$(mktemp -d)
 out=$(mktemp -d)
 trap 'rm -rf "$mesa" "$out"' EXIT
-benchmarks/fetch_mesa25.sh "$mesa"
+scripts/fetch-mesa25.sh "$mesa"
 lib=$mesa/usr/lib/x86_64-linux-gnu
 grep -m1 'cpu family' /proc/cpuinfo; grep -m1 '^model' /proc/cpuinfo; date -u
 for version in 22 25; do

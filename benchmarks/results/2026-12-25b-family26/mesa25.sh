@@ -14,7 +14,7 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPET
 scripts/install-packages.sh python3-torch libopenblas0-pthread
 mesa=$(mktemp -d)
 trap 'rm -rf "$mesa"' EXIT
-benchmarks/fetch_mesa25.sh "$mesa"
+scripts/fetch-mesa25.sh "$mesa"
 lib=$mesa/usr/lib/x86_64-linux-gnu
 on() {  # on 22|25 COMMAND...: runs COMMAND on that Mesa's lavapipe
   local version=$1

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# fetch_mesa25.sh DIR: lavapipe of Mesa 25.0.7 from bookworm-backports (built against
+# fetch-mesa25.sh DIR: lavapipe of Mesa 25.0.7 from bookworm-backports (built against
 # Debian 12's LLVM 15), downloaded and extracted into DIR, not installed, with its ICD file
 # DIR/lvp.json. Run a program on it with
 #   VK_ICD_FILENAMES=DIR/lvp.json LD_LIBRARY_PATH=DIR/usr/lib/x86_64-linux-gnu PROGRAM
 set -euo pipefail
 dir=$1
-"$(dirname "$0")/../scripts/install-packages.sh" curl
+"$(dirname "$0")/install-packages.sh" curl
 pool=http://deb.debian.org/debian/pool/main
 for deb in m/mesa/mesa-vulkan-drivers_25.0.7-2~bpo12+1_amd64.deb libd/libdrm/libdrm2_2.4.123-1~bpo12+1_amd64.deb \
   libd/libdrm/libdrm-amdgpu1_2.4.123-1~bpo12+1_amd64.deb; do
