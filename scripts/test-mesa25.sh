@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The kernels on a second lavapipe, Mesa 25.0.7's (scripts/fetch-mesa25.sh), whose code
+# The kernels on a second lavapipe, Mesa 25's (scripts/fetch-mesa25.sh), whose code
 # generation differs from Debian 12's and picks other kernel variants
 # (DeviceInfo::mesa_release): ptn-selfcheck against the CPU references, the GEMM exchanges'
 # bit equality and the training step's tests, under the validation layer. Run after
@@ -11,12 +11,12 @@ export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 mesa=$(mktemp -d)
 trap 'rm -rf "$mesa"' EXIT
 if ! scripts/fetch-mesa25.sh "$mesa" || [ ! -e "$mesa/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so" ]; then
-  echo "test-mesa25: skipped, Mesa 25.0.7's lavapipe could not be downloaded"
+  echo "test-mesa25: skipped, Mesa 25's lavapipe could not be downloaded"
   exit 0
 fi
 export VK_ICD_FILENAMES=$mesa/lvp.json LD_LIBRARY_PATH=$mesa/usr/lib/x86_64-linux-gnu
 if ! build/trainer/ptn-selfcheck --list-devices 2>/dev/null | grep -q 'Mesa 25'; then
-  echo "test-mesa25: skipped, Mesa 25.0.7's lavapipe does not load here"
+  echo "test-mesa25: skipped, Mesa 25's lavapipe does not load here"
   exit 0
 fi
 build/trainer/ptn-selfcheck --check --validation
