@@ -7,7 +7,8 @@
 #   e.g. benchmarks/jit_hot.sh build/benchmarks/ptn-bench-kernels 'BM_conv_transpose3d/forward/1'
 # VK_ICD_FILENAMES picks another lavapipe, as usual.
 set -euo pipefail
-bin=$1 filter=$2 out=${3:-/tmp/jit_hot}
+bin=${1:?usage: benchmarks/jit_hot.sh BINARY FILTER [OUT_PREFIX]} filter=${2:?usage: benchmarks/jit_hot.sh BINARY FILTER [OUT_PREFIX]}
+out=${3:-/tmp/jit_hot}
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0
 "$bin" --benchmark_min_time=20 --benchmark_filter="$filter" >"$out.bench" 2>&1 &
 pid=$!

@@ -6,7 +6,8 @@
 # LLVM 15. Run a program on it with
 #   VK_ICD_FILENAMES=DIR/lvp.json LD_LIBRARY_PATH=DIR/usr/lib/x86_64-linux-gnu PROGRAM
 set -euo pipefail
-dir=$1
+dir=${1:?usage: scripts/fetch-mesa25.sh DIR}
+mkdir -p "$dir"
 "$(dirname "$0")/install-packages.sh" curl
 debian=http://deb.debian.org/debian
 version=

@@ -8,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
+[ -x build/trainer/ptn-selfcheck ] || { echo "test-mesa25: no build/trainer/ptn-selfcheck: run scripts/test.sh first" >&2; exit 1; }
 mesa=$(mktemp -d)
 trap 'rm -rf "$mesa"' EXIT
 if ! scripts/fetch-mesa25.sh "$mesa" || [ ! -e "$mesa/usr/lib/x86_64-linux-gnu/libvulkan_lvp.so" ]; then
