@@ -48,6 +48,27 @@ print(f'{inside} of {sum(ips.values())} samples in {hex(addrs[0])}..{hex(addrs[-
 kinds = collections.Counter()
 for _, text, n in ins: kinds[text.split()[0] + (' (memory)' if '(%' in text else '')] += n
 for kind, n in kinds.most_common(20): print(f'{n:7d} {100 * n / max(inside, 1):5.1f}% {kind}')
+# The innermost hot loop: of the loops (a backward jump's target to the jump), the one with
+# the most samples, then the loop inside it that holds most of them, if any. Its vmulps are
+# its FMAs (lavapipe splits each fma into vmulps and vaddps), its (%rsp) operands its
+# spills and reloads; its calls leave the shader's code (Mesa 22.3's GEMM loop has none).
+loops = []
+for k, (a, text, _) in enumerate(ins):
+    m = re.match(r'j\w+\s+0x([0-9a-f]+)', text)
+    if m and int(m.group(1), 16) < a:
+        body = ins[bisect.bisect_left(addrs, int(m.group(1), 16)):k + 1]
+        loops.append((sum(i[2] for i in body), body))
+if loops:
+    samples, best = max(loops, key=lambda l: l[0])
+    inner = [l for l in loops if len(l[1]) < len(best) and l[1][0][0] >= best[0][0]
+             and l[1][-1][0] <= best[-1][0] and l[0] >= 0.7 * samples]
+    if inner: samples, best = max(inner, key=lambda l: l[0])
+    mul = sum(1 for i in best if i[1].startswith('vmulps'))
+    stack = sum(1 for i in best if '(%rsp)' in i[1])
+    calls = sum(1 for i in best if i[1].startswith('call'))
+    print(f'innermost hot loop {hex(best[0][0])}..{hex(best[-1][0])}: {len(best)} instructions, '
+          f'{samples} samples, {mul} vmulps, {stack} stack operands'
+          + (f' ({stack / mul:.1f} a vmulps)' if mul else '') + f', {calls} calls')
 with open(p + '.annotated', 'w') as f:
     for a, text, n in ins: f.write(f'{n:6d} {a:x} {text}\n')
 print(f'annotated listing: {p}.annotated')

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The transposed convolutions' GEMMs (and col2im) on the three lavapipes of drivers.sh, and
+# what each made of deconv2's backward-data GEMM (benchmarks/jit_hot.sh: the samples per
+# instruction kind and the innermost hot loop's multiplies and stack operands).
+set -euo pipefail
+cd "$(dirname "$0")/../../.."
+source benchmarks/round-lib.sh
+round_drivers
+round_header
+for driver in 22 25 25-llvm19; do
+  echo "== GEMMs and col2im, lavapipe $driver"
+  on $driver build/benchmarks/ptn-bench-kernels --benchmark_filter='BM_conv_transpose3d/(forward|backward_data|backward_weight)/[012]' 2>&1 |
+    grep -E '_median' | sed 's|/repeats:3/manual_time||'
+done
+date -u
+jit=$(mktemp -d)
+for driver in 22 25 25-llvm19; do
+  echo "== jit_hot.sh, BM_conv_transpose3d/backward_data/1, lavapipe $driver"
+  bin=build/benchmarks/ptn-bench-kernels
+  if [ $driver != 22 ]; then  # jit_hot.sh runs one program: a wrapper that execs the driver's run
+    printf '#!/bin/sh\nexec %s %s "$@"\n' "$round_mesa/$driver/run" "$PWD/$bin" >"$jit/bench"
+    chmod +x "$jit/bench"
+    bin=$jit/bench
+  fi
+  benchmarks/jit_hot.sh "$bin" 'BM_conv_transpose3d/backward_data/1' "$jit/out" >"$jit/summary"
+  head -9 "$jit/summary"
+  grep 'innermost hot loop' "$jit/summary"
+done
+rm -rf "$jit"
+date -u

@@ -1,0 +1,33 @@
+# Helpers for the benchmark rounds' scripts (benchmarks/results/*/*.sh), sourced after
+# `cd` to the repository root:
+#   round_header             the CPU family and model and the time, as every figure names them
+#   round_drivers            fetches the two Mesa 25 lavapipes into a temporary folder
+#   on DRIVER COMMAND...     runs COMMAND on lavapipe 22 (the host's, Debian 12's Mesa 22.3),
+#                            25 (bookworm-backports, LLVM 15) or 25-llvm19 (Debian 13's)
+#   torch ARGS...            PyTorch's paper-size step (benchmarks/ptn_torch.py bench), 2 threads
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPETITIONS=${PTN_BENCH_REPETITIONS:-3}
+
+round_header() {
+  grep -m1 'cpu family' /proc/cpuinfo
+  grep -m1 '^model' /proc/cpuinfo
+  date -u
+}
+
+round_drivers() {
+  round_mesa=$(mktemp -d)
+  trap 'rm -rf "$round_mesa"' EXIT
+  scripts/fetch-mesa25.sh "$round_mesa/25"
+  scripts/fetch-mesa25.sh --debian13 "$round_mesa/25-llvm19"
+}
+
+on() {
+  local driver=$1
+  shift
+  if [ "$driver" = 22 ]; then "$@"; else "$round_mesa/$driver/run" "$@"; fi
+}
+
+torch() {
+  scripts/install-packages.sh python3-torch libopenblas0-pthread
+  LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/openblas-pthread /usr/bin/python3 benchmarks/ptn_torch.py bench \
+    --threads 2 --steps 3 "$@"
+}
