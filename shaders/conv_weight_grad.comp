@@ -1,5 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_shuffle : require
 // dW[sc][lc][tap] (+)= sum_{b, s} small[b][sc][s] * large[b][lc][s*stride - pad + tap]:

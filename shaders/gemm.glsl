@@ -1,5 +1,6 @@
 // Implicit GEMM core of the convolution kernels: C[m][n] = sum_k A(m, k) B(k, n).
-// The including shader enables GL_KHR_shader_subgroup_shuffle and _ballot, declares A with
+// The including shader enables GL_EXT_control_flow_attributes and
+// GL_KHR_shader_subgroup_shuffle and _ballot, declares A with
 // PTN_INPUT_A (inputs.glsl) and its name as GEMM_A, and defines GEMM_M, GEMM_N, GEMM_K, the
 // range GEMM_K_BEGIN .. GEMM_K_END of k this dispatch sums, and
 //   struct GemmCol, GemmK;                  what B's index math needs per column / per k
@@ -161,22 +162,32 @@ void gemm_lanes_tile(uint m0, uint n0) {
     }
     vec4 a[8];
     gemm_a_tile(m0, k, q, a);
-    for (uint kk = 0; kk < 4; ++kk) {
+    // The 4 steps' B first, then each accumulator's 4 FMAs in a row (the same order of
+    // additions as step by step): lavapipe then loads, blends and stores each accumulator
+    // once per trip rather than once per step, and keeps the 4 steps one block, where
+    // step by step Mesa 25 kept them a loop (1.24-1.43x there, 1.04-1.25x on Mesa 22.3;
+    // docs/benchmarks-history.md, eighteenth round).
+    float blo[4][8], bhi[4][8];
+    [[unroll]] for (uint kk = 0; kk < 4; ++kk) {
       const bool in_k = k + kk < GEMM_K_END;
-      float mine_lo = gemm_b(q[kk], col_lo);
-      mine_lo = in_k ? mine_lo : 0.0;
-      float b[8];
-      gemm_share8(mine_lo, b);
-      for (uint i = 0; i < 8; ++i)
-        for (uint j = 0; j < 8; ++j) lo[i][j] = fma(a[i][kk], b[j], lo[i][j]);
+      const float mine_lo = gemm_b(q[kk], col_lo);
+      gemm_share8(in_k ? mine_lo : 0.0, blo[kk]);
       if (kGemmWide) {
-        float mine_hi = gemm_b(q[kk], col_hi);
-        mine_hi = in_k ? mine_hi : 0.0;
-        gemm_share8(mine_hi, b);
-        for (uint i = 0; i < 8; ++i)
-          for (uint j = 0; j < 8; ++j) hi[i][j] = fma(a[i][kk], b[j], hi[i][j]);
+        const float mine_hi = gemm_b(q[kk], col_hi);
+        gemm_share8(in_k ? mine_hi : 0.0, bhi[kk]);
       }
     }
+    [[unroll]] for (uint i = 0; i < 8; ++i)
+      [[unroll]] for (uint j = 0; j < 8; ++j) {
+        float v = lo[i][j];
+        [[unroll]] for (uint kk = 0; kk < 4; ++kk) v = fma(a[i][kk], blo[kk][j], v);
+        lo[i][j] = v;
+        if (kGemmWide) {
+          float w = hi[i][j];
+          [[unroll]] for (uint kk = 0; kk < 4; ++kk) w = fma(a[i][kk], bhi[kk][j], w);
+          hi[i][j] = w;
+        }
+      }
   }
   gemm_store8(m0, n0, lo);
   if (kGemmWide) gemm_store8(m0, n0 + 8, hi);
