@@ -16,18 +16,25 @@ def main(argv):
     llvm = None
     if '--llvm' in argv:
         at = argv.index('--llvm')
+        if at + 1 >= len(argv):
+            sys.exit(__doc__)
         llvm = argv[at + 1]
         argv = argv[:at] + argv[at + 2:]
     if len(argv) < 2:
         sys.exit(__doc__)
+    try:
+        stanzas = lzma.open(argv[0]).read().decode().split('\n\n')
+    except (OSError, lzma.LZMAError) as e:
+        sys.exit(f'debian-closure: cannot read the index {argv[0]}: {e}')
     index = {}
-    for text in lzma.open(argv[0]).read().decode().split('\n\n'):
+    for text in stanzas:
         fields = dict(line.split(': ', 1) for line in text.split('\n') if ': ' in line and not line.startswith(' '))
         if 'Package' not in fields:
             continue
         index.setdefault(fields['Package'], fields)
         for provided in fields.get('Provides', '').split(','):
-            index.setdefault(provided.strip().split(' ')[0], fields)
+            if provided.strip():
+                index.setdefault(provided.strip().split(' ')[0], fields)
     roots = argv[1:]
     first = index.get(roots[0])
     if llvm and not (first and first['Version'].startswith('25.') and f'libllvm{llvm}' in first.get('Depends', '')):

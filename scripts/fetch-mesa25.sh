@@ -15,6 +15,7 @@ if [ "${1:-}" = --debian13 ]; then
   shift
 fi
 dir=${1:?usage: scripts/fetch-mesa25.sh [--debian13] DIR}
+case $dir in -*) echo "fetch-mesa25: unknown option $dir; usage: scripts/fetch-mesa25.sh [--debian13] DIR" >&2; exit 2 ;; esac
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 here=$(dirname "$0")

@@ -14,7 +14,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for suite in backports debian13; do
   dir=$work/$suite
-  if ! scripts/fetch-mesa25.sh $([ $suite = debian13 ] && echo --debian13) "$dir"; then
+  flags=()
+  [ $suite = debian13 ] && flags=(--debian13)
+  if ! scripts/fetch-mesa25.sh "${flags[@]}" "$dir"; then
     echo "test-mesa25: $suite skipped, its Mesa 25 could not be downloaded"
     continue
   fi
