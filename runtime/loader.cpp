@@ -1,7 +1,9 @@
 #include "runtime/loader.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
+#include <system_error>
 
 #include "runtime/error.h"
 #include "runtime/vulkan.h"
@@ -55,11 +57,43 @@ void prefer_wide_cpu_vectors() {
 #endif
 }
 
+std::string lavapipe_cache_dir(const char* width, const char* caps, const std::string& cache_home) {
+  const auto set = [](const char* v) { return v && *v; };
+  if (cache_home.empty() || (!set(width) && !set(caps))) return {};
+  std::string name = std::string("ptn-lavapipe-") + (set(width) ? width : "default");
+  if (set(caps)) name += std::string("-") + caps;
+  for (char& c : name) {
+    const bool plain =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' || c == '-';
+    if (!plain) c = '_';
+  }
+  return cache_home + "/" + name;
+}
+
+void separate_shader_caches() {
+#ifndef _WIN32  // no setenv; prefer_wide_cpu_vectors() sets no width there either
+  if (std::getenv("MESA_SHADER_CACHE_DIR") || std::getenv("MESA_GLSL_CACHE_DIR")) return;
+  std::string home;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
+    home = xdg;
+  } else if (const char* user = std::getenv("HOME"); user && *user) {
+    home = std::string(user) + "/.cache";
+  }
+  const std::string dir =
+      lavapipe_cache_dir(std::getenv("LP_NATIVE_VECTOR_WIDTH"), std::getenv("GALLIUM_OVERRIDE_CPU_CAPS"), home);
+  if (dir.empty()) return;
+  std::error_code ec;                            // where it cannot be made, Mesa runs without a disk cache
+  std::filesystem::create_directories(dir, ec);  // Mesa makes only the last level
+  setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), /*overwrite=*/0);
+#endif
+}
+
 void load_vulkan() {
   static std::once_flag once;
   static bool ok = false;
   std::call_once(once, [] {
     prefer_wide_cpu_vectors();
+    separate_shader_caches();
 #ifdef PTN_USE_VOLK_LOADER
     ok = volkInitialize() == VK_SUCCESS;
 #else

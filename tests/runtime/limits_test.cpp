@@ -143,6 +143,24 @@ TEST(Limits, LavapipeUsesTheVectorWidthAsked) {
   EXPECT_NE(ctx.info().name.find(std::string(width) + " bits"), std::string::npos) << ctx.info().name;
 }
 
+// Each vector width and instruction set lavapipe is asked for has its own shader cache
+// (runtime/loader.h): Mesa's cache would hand one width's code to another.
+TEST(Limits, LavapipeCacheDirectoryPerWidth) {
+  EXPECT_EQ(rt::lavapipe_cache_dir("512", nullptr, "/c"), "/c/ptn-lavapipe-512");
+  EXPECT_EQ(rt::lavapipe_cache_dir("256", "avx", "/c"), "/c/ptn-lavapipe-256-avx");
+  EXPECT_EQ(rt::lavapipe_cache_dir(nullptr, "avx", "/c"), "/c/ptn-lavapipe-default-avx");
+  EXPECT_EQ(rt::lavapipe_cache_dir("../x y", "", "/c"), "/c/ptn-lavapipe-.._x_y");
+  EXPECT_EQ(rt::lavapipe_cache_dir(nullptr, "", "/c"), "");
+  EXPECT_EQ(rt::lavapipe_cache_dir("512", nullptr, ""), "");
+  rt::Context ctx(lowered(""));
+  const char* width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  const char* dir = std::getenv("MESA_SHADER_CACHE_DIR");
+  if (!width) GTEST_SKIP() << "no width asked";
+  ASSERT_NE(dir, nullptr);
+  if (std::string(dir).find("/ptn-lavapipe-") == std::string::npos) GTEST_SKIP() << "the user's own: " << dir;
+  EXPECT_NE(std::string(dir).find(std::string("/ptn-lavapipe-") + width), std::string::npos) << dir;
+}
+
 // Kernels pick variants by lavapipe's Mesa release (nn/conv_gemm.cpp), read from driverInfo.
 TEST(Limits, MesaReleaseFromDriverInfo) {
   EXPECT_EQ(rt::parse_mesa_release("Mesa 22.3.6 (LLVM 15.0.6)"), 2203u);
