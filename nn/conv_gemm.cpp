@@ -72,7 +72,7 @@ bool shares_by_broadcast(const rt::Context& ctx) {
   const rt::DeviceInfo& info = ctx.info();
   if (!info.subgroup_ballot || subgroup_workgroup(ctx) > 16) return false;
   const char* env = std::getenv("PTN_GEMM_SHARE");
-  if (!env || !*env) return info.type == "CPU" && info.mesa_release >= 2500;
+  if (!env || !*env) return mesa25_lavapipe(ctx);
   const std::string name = env;
   if (name == "broadcast") return true;
   if (name == "shuffle") return false;

@@ -76,6 +76,13 @@ inline bool cpu_reads_texels(const rt::Context& context, const rt::BufferView& v
   return context.info().type == "CPU" && rt::fits_texel_view(context.limits(), view);
 }
 
+// Whether the device is lavapipe of Mesa 25 or later, whose code differs from Mesa 22.3's
+// where the kernels' variants care: its shuffles loop over the lanes and its texel fetches
+// are calls (docs/benchmarks.md).
+inline bool mesa25_lavapipe(const rt::Context& context) {
+  return context.info().type == "CPU" && context.info().mesa_release >= 2500;
+}
+
 // Invocations of a workgroup that is one subgroup (the lanes kernels for CPU devices), at
 // most 64 and the device's maximum.
 inline std::uint32_t subgroup_workgroup(const rt::Context& context) {

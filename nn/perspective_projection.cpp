@@ -140,7 +140,9 @@ void perspective_projection_forward(rt::Graph& graph, const TensorView& volume, 
   const std::uint32_t views = check_projection(op, volume.shape, cameras, grid, silhouettes, "silhouettes", argmax);
   const std::uint32_t images = volume.shape[0] * views, pixels = grid.height * grid.width;
   rt::Context& context = graph.context();
-  const bool texel = cpu_reads_texels(context, volume.view);
+  // Its r32f build fetches 8 texels a sample; on Mesa 25's lavapipe, where each fetch is a
+  // call, the storage build runs 1.25-1.43x faster (docs/benchmarks.md); the same bits.
+  const bool texel = cpu_reads_texels(context, volume.view) && !mesa25_lavapipe(context);
   const rt::Kernel& k =
       context.kernel(texel ? shaders::perspective_projection_forward_texel : shaders::perspective_projection_forward,
                      tile_spec(context));

@@ -2,10 +2,10 @@
 # The kernels on two more lavapipes of Mesa 25 (scripts/fetch-mesa25.sh): bookworm-backports'
 # build against LLVM 15 and Debian 13's against LLVM 19, whose code generation differs
 # from Debian 12's Mesa 22.3 and picks other kernel variants (DeviceInfo::mesa_release):
-# ptn-selfcheck against the CPU references, the GEMM exchanges' bit equality and the
-# training step's tests, under the validation layer. Run after scripts/test.sh (it uses
-# that build). Where a driver cannot be downloaded or loaded (no network, or its suite
-# moved on) it says so and skips that driver; a failing test fails.
+# ptn-selfcheck against the CPU references, the GEMM exchanges' bit equality, the
+# projection's and the training step's tests, under the validation layer. Run after
+# scripts/test.sh (it uses that build). Where a driver cannot be downloaded or loaded (no
+# network, or its suite moved on) it says so and skips that driver; a failing test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
@@ -27,6 +27,6 @@ for suite in backports debian13; do
   fi
   "$dir/run" build/trainer/ptn-selfcheck --check --validation
   "$dir/run" build/tests/ptn_tests --gtest_brief=1 \
-    --gtest_filter='Limits.MesaReleaseFromDriverInfo:ConvTranspose3dTest.BroadcastAndShuffleGiveTheSameBits:TrainStepTest.*'
+    --gtest_filter='Limits.MesaReleaseFromDriverInfo:ConvTranspose3dTest.BroadcastAndShuffleGiveTheSameBits:PerspectiveProjection*:TrainStepTest.*'
   echo "test-mesa25: passed on $driver"
 done
