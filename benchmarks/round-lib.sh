@@ -5,6 +5,9 @@
 #   on DRIVER COMMAND...     runs COMMAND on lavapipe 22 (the host's, Debian 12's Mesa 22.3),
 #                            25 (bookworm-backports, LLVM 15) or 25-llvm19 (Debian 13's)
 #   torch ARGS...            PyTorch's paper-size step (benchmarks/ptn_torch.py bench), 2 threads
+#   round_jit DRIVER FILTER [BUILD]
+#                            benchmarks/jit_hot.sh on BUILD's (build/'s) ptn-bench-kernels on
+#                            DRIVER: the samples per instruction kind and the innermost hot loop
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPETITIONS=${PTN_BENCH_REPETITIONS:-3}
 
 round_header() {
@@ -30,4 +33,19 @@ torch() {
   scripts/install-packages.sh python3-torch libopenblas0-pthread
   LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/openblas-pthread /usr/bin/python3 benchmarks/ptn_torch.py bench \
     --threads 2 --steps 3 "$@"
+}
+
+round_jit() {
+  local driver=$1 filter=$2 bin=${3:-build}/benchmarks/ptn-bench-kernels dir
+  [[ $bin = /* ]] || bin=$PWD/$bin
+  dir=$(mktemp -d)
+  if [ "$driver" != 22 ]; then  # jit_hot.sh starts BINARY itself: a script that runs it on DRIVER
+    printf '#!/bin/sh\nexec %s %s "$@"\n' "$round_mesa/$driver/run" "$bin" >"$dir/bench"
+    chmod +x "$dir/bench"
+    bin=$dir/bench
+  fi
+  benchmarks/jit_hot.sh "$bin" "$filter" "$dir/out" >"$dir/summary"
+  head -9 "$dir/summary"
+  grep 'innermost hot loop' "$dir/summary"
+  rm -rf "$dir"
 }

@@ -13,18 +13,8 @@ for driver in 22 25 25-llvm19; do
     grep -E '_median' | sed 's|/repeats:3/manual_time||'
 done
 date -u
-jit=$(mktemp -d)
-for driver in 22 25 25-llvm19; do
+for driver in 22 25 25-llvm19; do  # (as round_jit in round-lib.sh since the nineteenth round)
   echo "== jit_hot.sh, BM_conv_transpose3d/backward_data/1, lavapipe $driver"
-  bin=build/benchmarks/ptn-bench-kernels
-  if [ $driver != 22 ]; then  # jit_hot.sh runs one program: a wrapper that execs the driver's run
-    printf '#!/bin/sh\nexec %s %s "$@"\n' "$round_mesa/$driver/run" "$PWD/$bin" >"$jit/bench"
-    chmod +x "$jit/bench"
-    bin=$jit/bench
-  fi
-  benchmarks/jit_hot.sh "$bin" 'BM_conv_transpose3d/backward_data/1' "$jit/out" >"$jit/summary"
-  head -9 "$jit/summary"
-  grep 'innermost hot loop' "$jit/summary"
+  round_jit $driver 'BM_conv_transpose3d/backward_data/1'
 done
-rm -rf "$jit"
 date -u
