@@ -8,6 +8,12 @@
 #   round_jit DRIVER FILTER [BUILD]
 #                            benchmarks/jit_hot.sh on BUILD's (build/'s) ptn-bench-kernels on
 #                            DRIVER: the samples per instruction kind and the innermost hot loop
+#   demo_train DATA OUT [PREFIX...]
+#                            the demo's training (scripts/demo.sh's ptn-train command, 2000
+#                            steps) on DATA into OUT, started through PREFIX (a driver's run,
+#                            env ...), its time last
+#   demo_eval NAME DATA CHECKPOINT
+#                            prints NAME and the checkpoint's mean IoU on DATA's test split
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPETITIONS=${PTN_BENCH_REPETITIONS:-3}
 
 round_header() {
@@ -48,4 +54,17 @@ round_jit() {
   head -9 "$dir/summary"
   grep 'innermost hot loop' "$dir/summary"
   rm -rf "$dir"
+}
+
+demo_train() {
+  local data=$1 out=$2
+  shift 2
+  /usr/bin/time -f "%e s" "$@" build/trainer/ptn-train --data "$data" --config small --loss proj \
+    --steps 2000 --eval-every 100 --eval-objects 40 --out "$out"
+}
+
+demo_eval() {
+  build/trainer/ptn-eval --checkpoint "$3" --data "$2" --split test --out "$3.eval" >/dev/null
+  python3 -c "import json,sys; print(sys.argv[1], json.load(open(sys.argv[2]))['methods']['model']['mean_iou'])" \
+    "$1" "$3.eval/eval.json"
 }

@@ -14,18 +14,11 @@ round_drivers
 work=/tmp/demo-debian13
 rm -rf "$work"
 build/trainer/ptn-data synth --categories chair --count 400 --val-share 0.1 --seed 1 --out "$work/data" >/dev/null
-train() {  # train DRIVER OUT
-  /usr/bin/time -f "%e s" "${@:3}" build/trainer/ptn-train --data "$work/data" --config small --loss proj \
-    --steps 2000 --eval-every 100 --eval-objects 40 --out "$2"
-}
-train 25-llvm19 "$work/run19" "$round_mesa/25-llvm19/run" >"$here/train19.txt" 2>&1
-train 22 "$work/run22" >"$here/train22.txt" 2>&1
+demo_train "$work/data" "$work/run19" "$round_mesa/25-llvm19/run" >"$here/train19.txt" 2>&1
+demo_train "$work/data" "$work/run22" >"$here/train22.txt" 2>&1
 round_header
 build/tests/checkpoint/ptn_compare_checkpoints "$work/run19/step-00002000.safetensors" \
   "$work/run22/step-00002000.safetensors"
 for run in run19 run22; do
-  build/trainer/ptn-eval --checkpoint "$work/$run/step-00002000.safetensors" --data "$work/data" --split test \
-    --out "$work/eval-$run" >/dev/null
-  python3 -c "import json,sys; print(sys.argv[1], json.load(open(sys.argv[2]))['methods']['model']['mean_iou'])" \
-    "$run" "$work/eval-$run/eval.json"
+  demo_eval "$run" "$work/data" "$work/$run/step-00002000.safetensors"
 done

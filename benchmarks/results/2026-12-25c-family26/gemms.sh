@@ -13,7 +13,7 @@ for driver in 22 25 25-llvm19; do
     grep -E '_median' | sed 's|/repeats:3/manual_time||'
 done
 date -u
-for driver in 22 25 25-llvm19; do  # (as round_jit in round-lib.sh since the nineteenth round)
+for driver in 22 25 25-llvm19; do
   echo "== jit_hot.sh, BM_conv_transpose3d/backward_data/1, lavapipe $driver"
   round_jit $driver 'BM_conv_transpose3d/backward_data/1'
 done

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_drivers
 round_header
-for driver in 22 25-llvm19; do  # (as round_jit in round-lib.sh since the nineteenth round)
+for driver in 22 25-llvm19; do
   echo "== jit_hot.sh, BM_conv_transpose3d/backward_data/1, lavapipe $driver"
   round_jit $driver 'BM_conv_transpose3d/backward_data/1'
 done
