@@ -29,8 +29,9 @@ std::string lavapipe_cache_dir(const char* width, const char* caps, const std::s
 // width, so a process at 256 bits ran the code a 512-bit one had cached, and the other way
 // round (docs/benchmarks.md, "The shader cache"). Unless MESA_SHADER_CACHE_DIR or
 // MESA_GLSL_CACHE_DIR is set, this points MESA_SHADER_CACHE_DIR at lavapipe_cache_dir()
-// under $XDG_CACHE_HOME or ~/.cache, so each width keeps its own cache; where neither the
-// width nor the instruction set is set, Mesa's default cache stands. Runs after
+// under $XDG_CACHE_HOME or ~/.cache, so each width keeps its own cache (every Mesa driver
+// in the process, a GPU's too, then caches there); where neither the width nor the
+// instruction set is set, Mesa's default cache stands. Runs after
 // prefer_wide_cpu_vectors(), before the driver is loaded.
 void separate_shader_caches();
 
