@@ -1,5 +1,6 @@
 # Helpers for the benchmark rounds' scripts (benchmarks/results/*/*.sh), sourced after
 # `cd` to the repository root:
+#   $round_tmp               a scratch folder of the script's own, removed when it exits
 #   round_header             the CPU family and model and the time, as every figure names them
 #   round_drivers            fetches the two Mesa 25 lavapipes into a temporary folder
 #   on DRIVER COMMAND...     runs COMMAND on lavapipe 22 (the host's, Debian 12's Mesa 22.3),
@@ -15,6 +16,8 @@
 #   demo_eval NAME DATA CHECKPOINT
 #                            prints NAME and the checkpoint's mean IoU on DATA's test split
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp} PTN_VALIDATION=0 PTN_BENCH_REPETITIONS=${PTN_BENCH_REPETITIONS:-3}
+round_tmp=$(mktemp -d)
+trap 'rm -rf "$round_tmp"' EXIT
 
 round_header() {
   grep -m1 'cpu family' /proc/cpuinfo
@@ -23,8 +26,7 @@ round_header() {
 }
 
 round_drivers() {
-  round_mesa=$(mktemp -d)
-  trap 'rm -rf "$round_mesa"' EXIT
+  round_mesa=$round_tmp/mesa
   scripts/fetch-mesa25.sh "$round_mesa/25"
   scripts/fetch-mesa25.sh --debian13 "$round_mesa/25-llvm19"
 }

@@ -15,9 +15,7 @@ cd "$(dirname "$0")/../../.."
 before=$1
 source benchmarks/round-lib.sh
 export GALLIUM_OVERRIDE_CPU_CAPS=avx LP_NATIVE_VECTOR_WIDTH=256 DNNL_MAX_CPU_ISA=AVX2
-MESA_SHADER_CACHE_DIR=$(mktemp -d)
-export MESA_SHADER_CACHE_DIR
-trap 'rm -rf "$MESA_SHADER_CACHE_DIR"' EXIT
+export MESA_SHADER_CACHE_DIR=$round_tmp
 round_header
 for round in 1 2; do
   for which in before after; do

@@ -8,8 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_header
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+dir=$round_tmp
 lanes() {
   env "$@" benchmarks/jit_hot.sh build/benchmarks/ptn-bench-runtime 'BM_Stream/6/' "$dir/out" | grep 'innermost'
   local loop

@@ -7,8 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_header
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+work=$round_tmp
 build/trainer/ptn-data synth --categories chair --count 40 --val-share 0.1 --seed 1 --out "$work/data" >/dev/null
 for bits in 256 512; do
   mkdir "$work/cache$bits"

@@ -12,8 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_header
-jit=$(mktemp -d)
-trap 'rm -rf "$jit"' EXIT
+jit=$round_tmp
 for host in avx512-512 avx512-256 avx2-256; do
   case $host in
     avx512-512) vars=(LP_NATIVE_VECTOR_WIDTH=512) ;;

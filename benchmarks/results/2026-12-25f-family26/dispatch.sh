@@ -9,8 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_header
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+dir=$round_tmp
 threads() { if [ "$1" = default ]; then env -u LP_NUM_THREADS "${@:2}"; else env LP_NUM_THREADS="$1" "${@:2}"; fi; }
 medians() { grep -E 'llvmpipe|_median' | sed 's|/repeats:[0-9]*/manual_time||'; }
 for n in default 1 0; do
