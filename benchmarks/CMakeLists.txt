@@ -24,9 +24,9 @@ endif()
 # Kernel microbenchmarks at the paper's layer shapes: every benchmarks/kernels/*_bench.cpp.
 file(GLOB PTN_KERNEL_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*_bench.cpp)
 if(PTN_KERNEL_BENCHES)
-  add_executable(ptn-bench-kernels ${PTN_KERNEL_BENCHES})
-  target_include_directories(ptn-bench-kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
-  target_link_libraries(ptn-bench-kernels PRIVATE ptn_nn benchmark::benchmark_main ptn_warnings)
+  add_executable(ptn-bench-kernels ${PTN_KERNEL_BENCHES} ${CMAKE_CURRENT_SOURCE_DIR}/kernels/main.cpp)
+  target_include_directories(ptn-bench-kernels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/kernels)
+  target_link_libraries(ptn-bench-kernels PRIVATE ptn_nn benchmark::benchmark ptn_warnings)
   if(PTN_BUILD_TESTS)
     add_test(NAME bench_kernels_smoke COMMAND ptn-bench-kernels --benchmark_min_time=0.01)
     set_tests_properties(bench_kernels_smoke PROPERTIES ENVIRONMENT "PTN_VALIDATION=0;PTN_BENCH_REPETITIONS=1"

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "bench_main.h"
 #include "ptn-bench-runtime_shaders.h"
 #include "runtime/context.h"
 #include "runtime/graph.h"
@@ -243,4 +244,4 @@ BENCHMARK(BM_Stream)->DenseRange(0, 7)->Apply(repeated);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return ptn::bench::run_benchmarks(argc, argv, context); }
