@@ -44,8 +44,6 @@ layout(constant_id = 7) const uint kGemmGroups = 1;
 // How the lanes variant shares B across its lanes: false subgroupShuffle, true
 // subgroupBroadcast (gemm_share8).
 layout(constant_id = 12) const bool kGemmBroadcast = false;
-// k steps a trip of the lanes variant's loop, a multiple of 4.
-const uint kGemmTrip = 8;
 
 // A(i), and A(i .. i + 3) for i a multiple of 4 (kGemmALayout 1 and 2).
 float gemm_a_load(uint i) { return PTN_READ_A(GEMM_A, i); }
@@ -64,12 +62,8 @@ shared float gemm_bs[kGemmShared];  // [16 k][64 n]
 // for rows m >= GEMM_M and k + kk >= GEMM_K_END.
 void gemm_a_tile(uint m0, uint k, GemmK q[4], out vec4 a[8]) {
   if (kGemmALayout == 1) {
-    // The range is a multiple of 4: these 4 steps are all in it or, in a trip's later
-    // half, all past it.
     const uint at = gemm_a_at(q[0]);
-    const bool in_k = k < GEMM_K_END;
-    for (uint i = 0; i < 8; ++i)
-      a[i] = in_k ? gemm_a_load4(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE) : vec4(0.0);
+    for (uint i = 0; i < 8; ++i) a[i] = gemm_a_load4(at + min(m0 + i, GEMM_M - 1) * GEMM_A_ROW_STRIDE);
   } else if (kGemmALayout == 2) {
     const uint lo = min(m0, GEMM_M - 4), hi = min(m0 + 4, GEMM_M - 4);
     for (uint kk = 0; kk < 4; ++kk) {
@@ -157,27 +151,24 @@ void gemm_lanes_tile(uint m0, uint n0) {
       hi[i][j] = 0.0;
     }
   GemmK next = gemm_k(GEMM_K_BEGIN);
-  for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; k += kGemmTrip) {
+  for (uint k = GEMM_K_BEGIN; k < GEMM_K_END; k += 4) {
     // Past the end of the range q stays at the last k (its loads stay in bounds), A is zero
-    // and B is selected to zero: the steps are straight-line code, with no branch whose
+    // and B is selected to zero: the 4 steps are straight-line code, with no branch whose
     // merges would cost lavapipe a masked store of every accumulator at every step.
-    GemmK q[kGemmTrip];
-    for (uint kk = 0; kk < kGemmTrip; ++kk) {
+    GemmK q[4];
+    for (uint kk = 0; kk < 4; ++kk) {
       q[kk] = next;
       if (k + kk + 1 < GEMM_K_END) gemm_k_next(next);
     }
-    vec4 a[kGemmTrip / 4][8];
-    for (uint h = 0; h < kGemmTrip / 4; ++h) {
-      const GemmK qh[4] = GemmK[4](q[4 * h], q[4 * h + 1], q[4 * h + 2], q[4 * h + 3]);
-      gemm_a_tile(m0, k + 4 * h, qh, a[h]);
-    }
-    // The trip's B first, then each accumulator's FMAs in a row (the same order of
+    vec4 a[8];
+    gemm_a_tile(m0, k, q, a);
+    // The 4 steps' B first, then each accumulator's 4 FMAs in a row (the same order of
     // additions as step by step): lavapipe then loads, blends and stores each accumulator
-    // once per trip rather than once per step, and keeps the steps one block, where
+    // once per trip rather than once per step, and keeps the 4 steps one block, where
     // step by step Mesa 25 kept them a loop (1.24-1.43x there, 1.04-1.25x on Mesa 22.3;
     // docs/benchmarks-history.md, eighteenth round).
-    float blo[kGemmTrip][8], bhi[kGemmTrip][8];
-    [[unroll]] for (uint kk = 0; kk < kGemmTrip; ++kk) {
+    float blo[4][8], bhi[4][8];
+    [[unroll]] for (uint kk = 0; kk < 4; ++kk) {
       const bool in_k = k + kk < GEMM_K_END;
       const float mine_lo = gemm_b(q[kk], col_lo);
       gemm_share8(in_k ? mine_lo : 0.0, blo[kk]);
@@ -189,11 +180,11 @@ void gemm_lanes_tile(uint m0, uint n0) {
     [[unroll]] for (uint i = 0; i < 8; ++i)
       [[unroll]] for (uint j = 0; j < 8; ++j) {
         float v = lo[i][j];
-        [[unroll]] for (uint kk = 0; kk < kGemmTrip; ++kk) v = fma(a[kk / 4][i][kk % 4], blo[kk][j], v);
+        [[unroll]] for (uint kk = 0; kk < 4; ++kk) v = fma(a[i][kk], blo[kk][j], v);
         lo[i][j] = v;
         if (kGemmWide) {
           float w = hi[i][j];
-          [[unroll]] for (uint kk = 0; kk < kGemmTrip; ++kk) w = fma(a[kk / 4][i][kk % 4], bhi[kk][j], w);
+          [[unroll]] for (uint kk = 0; kk < 4; ++kk) w = fma(a[i][kk], bhi[kk][j], w);
           hi[i][j] = w;
         }
       }
