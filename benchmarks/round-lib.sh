@@ -9,6 +9,9 @@
 #   round_jit DRIVER FILTER [BUILD]
 #                            benchmarks/jit_hot.sh on BUILD's (build/'s) ptn-bench-kernels on
 #                            DRIVER: the samples per instruction kind and the innermost hot loop
+#   round_medians            filters Google Benchmark output to the device and the medians
+#   round_bin WHICH          the build folder of WHICH: $before for "before", build/ otherwise
+#   demo_data DIR            scripts/demo.sh's dataset (400 procedural chairs) in DIR/data
 #   demo_train DATA OUT [PREFIX...]
 #                            the demo's training (scripts/demo.sh's ptn-train command, 2000
 #                            steps) on DATA into OUT, started through PREFIX (a driver's run,
@@ -56,6 +59,14 @@ round_jit() {
   head -9 "$dir/summary"
   grep 'innermost hot loop' "$dir/summary"
   rm -rf "$dir"
+}
+
+round_medians() { grep -E '^device:|_median' | sed 's|/repeats:[0-9]*/manual_time||'; }
+
+round_bin() { if [ "$1" = before ]; then echo "$before"; else echo build; fi; }
+
+demo_data() {
+  build/trainer/ptn-data synth --categories chair --count 400 --val-share 0.1 --seed 1 --out "$1/data" >/dev/null
 }
 
 demo_train() {

@@ -13,7 +13,7 @@ source benchmarks/round-lib.sh
 round_drivers
 work=/tmp/demo-debian13
 rm -rf "$work"
-build/trainer/ptn-data synth --categories chair --count 400 --val-share 0.1 --seed 1 --out "$work/data" >/dev/null
+demo_data "$work"
 demo_train "$work/data" "$work/run19" "$round_mesa/25-llvm19/run" >"$here/train19.txt" 2>&1
 demo_train "$work/data" "$work/run22" >"$here/train22.txt" 2>&1
 round_header

@@ -25,7 +25,7 @@ date -u
 for driver in $drivers; do
   echo "== GEMMs and col2im, lavapipe $driver"
   on $driver build/benchmarks/ptn-bench-kernels --benchmark_filter='BM_conv_transpose3d/(forward|backward_data|backward_weight)/[012]' 2>&1 |
-    grep -E '_median' | sed 's|/repeats:3/manual_time||'
+    round_medians
   echo "== the small configuration (f_dim 16), lavapipe $driver"
   on $driver build/benchmarks/ptn-bench-step --f-dim 16 --steps 10 --encoder both | grep 'step '
 done

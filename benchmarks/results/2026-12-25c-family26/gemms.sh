@@ -10,7 +10,7 @@ round_header
 for driver in 22 25 25-llvm19; do
   echo "== GEMMs and col2im, lavapipe $driver"
   on $driver build/benchmarks/ptn-bench-kernels --benchmark_filter='BM_conv_transpose3d/(forward|backward_data|backward_weight)/[012]' 2>&1 |
-    grep -E '_median' | sed 's|/repeats:3/manual_time||'
+    round_medians
 done
 date -u
 for driver in 22 25 25-llvm19; do

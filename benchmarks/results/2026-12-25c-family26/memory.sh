@@ -7,7 +7,7 @@ cd "$(dirname "$0")/../../.."
 source benchmarks/round-lib.sh
 round_drivers
 round_header
-run() { on "$1" "$2" --benchmark_filter="$3" 2>&1 | grep -E 'llvmpipe|_median' | sed 's|/repeats:[0-9]*/manual_time||'; }
+run() { on "$1" "$2" --benchmark_filter="$3" 2>&1 | round_medians; }
 for round in 1; do
   for driver in 22 25 25-llvm19; do
     echo "== round $round, lavapipe $driver"

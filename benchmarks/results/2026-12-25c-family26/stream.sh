@@ -10,6 +10,6 @@ round_header
 for driver in 22 25 25-llvm19; do
   echo "== lavapipe $driver"
   on $driver build/benchmarks/ptn-bench-runtime --benchmark_filter='BM_Stream|BM_CopyBandwidth|BM_EmptyDispatch' 2>&1 |
-    grep -E 'llvmpipe|_median' | sed 's|/repeats:[0-9]*/manual_time||'
+    round_medians
 done
 date -u

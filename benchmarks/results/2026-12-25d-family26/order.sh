@@ -14,11 +14,11 @@ round_header
 for round in 1 2; do
   for driver in 22 25-llvm19; do
     for which in before after; do
-      bin=$before; [ $which = after ] && bin=build
+      bin=$(round_bin $which)
       echo "== round $round, lavapipe $driver, $which"
       on $driver "$bin/benchmarks/ptn-bench-kernels" \
         --benchmark_filter='BM_conv_transpose3d/(forward|backward_data|backward_weight)/[012]' 2>&1 |
-        grep -E '_median' | sed 's|/repeats:3/manual_time||'
+        round_medians
       on $driver "$bin/benchmarks/ptn-bench-step" --steps 3 --encoder both | grep 'step '
     done
   done

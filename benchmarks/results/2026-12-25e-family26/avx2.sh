@@ -19,11 +19,11 @@ export MESA_SHADER_CACHE_DIR=$round_tmp
 round_header
 for round in 1 2; do
   for which in before after; do
-    bin=$before; [ $which = after ] && bin=build
+    bin=$(round_bin $which)
     echo "== round $round, $which"
     "$bin/benchmarks/ptn-bench-kernels" \
       --benchmark_filter='BM_conv_transpose3d/(forward|backward_data|backward_weight)/[012]' 2>&1 |
-      grep -E '_median' | sed 's|/repeats:3/manual_time||'
+      round_medians
     "$bin/benchmarks/ptn-bench-step" --steps 3 --encoder both | grep -E '^device 0|step '
   done
   echo "== round $round, PyTorch"
@@ -37,7 +37,7 @@ torch --depth-samples 32 --train-encoder
 echo "== the small configuration (f_dim 16), after"
 build/benchmarks/ptn-bench-step --f-dim 16 --steps 10 --encoder both | grep 'step '
 for which in before after; do
-  bin=$before; [ $which = after ] && bin=build
+  bin=$(round_bin $which)
   echo "== jit_hot.sh, BM_conv_transpose3d/backward_data/1, $which"
   round_jit 22 'BM_conv_transpose3d/backward_data/1' "$bin"
 done

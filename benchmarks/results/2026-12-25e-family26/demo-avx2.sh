@@ -14,7 +14,7 @@ round_header
 work=/tmp/demo-avx2
 rm -rf "$work"
 mkdir -p "$work/cache-avx2" "$work/cache-avx512"
-build/trainer/ptn-data synth --categories chair --count 400 --val-share 0.1 --seed 1 --out "$work/data" >/dev/null
+demo_data "$work"
 demo_train "$work/data" "$work/avx2" env GALLIUM_OVERRIDE_CPU_CAPS=avx LP_NATIVE_VECTOR_WIDTH=256 \
   MESA_SHADER_CACHE_DIR="$work/cache-avx2" >"$here/train-avx2.txt" 2>&1
 demo_train "$work/data" "$work/avx512" env MESA_SHADER_CACHE_DIR="$work/cache-avx512" >"$here/train-avx512.txt" 2>&1

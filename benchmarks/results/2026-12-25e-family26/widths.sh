@@ -26,7 +26,7 @@ for host in avx512-512 avx512-256 avx2-256; do
     filter='BM_adam|BM_activation|BM_axpy|BM_fill|BM_iou|BM_reduce_sum|BM_projection_loss|BM_volume_loss|BM_perspective_projection_backward|BM_bias_grad|BM_channels_last|conv_col2im'
     [ $bin = ptn-bench-runtime ] && filter='BM_Stream|BM_CopyBandwidth|BM_EmptyDispatch'
     env "${vars[@]}" build/benchmarks/$bin --benchmark_filter="$filter" 2>&1 |
-      grep -E 'llvmpipe|_median' | sed 's|/repeats:[0-9]*/manual_time||'
+      round_medians
   done
   echo "== $host: jit_hot.sh, BM_Stream/6"
   env "${vars[@]}" benchmarks/jit_hot.sh build/benchmarks/ptn-bench-runtime 'BM_Stream/6/' "$jit/out" >"$jit/summary"

@@ -11,11 +11,10 @@ source benchmarks/round-lib.sh
 round_header
 dir=$round_tmp
 threads() { if [ "$1" = default ]; then env -u LP_NUM_THREADS "${@:2}"; else env LP_NUM_THREADS="$1" "${@:2}"; fi; }
-medians() { grep -E 'llvmpipe|_median' | sed 's|/repeats:[0-9]*/manual_time||'; }
 for n in default 1 0; do
   echo "== LP_NUM_THREADS=$n: runtime"
   threads $n build/benchmarks/ptn-bench-runtime \
-    --benchmark_filter='BM_EmptyDispatch|BM_Dispatches1000|BM_SubmitWait|BM_CopyBandwidth/65536' 2>&1 | medians
+    --benchmark_filter='BM_EmptyDispatch|BM_Dispatches1000|BM_SubmitWait|BM_CopyBandwidth/65536' 2>&1 | round_medians
 done
 echo "== perf of BM_Dispatches1000, default threads: samples per library"
 perf record -q -o "$dir/perf.data" build/benchmarks/ptn-bench-runtime \
@@ -24,7 +23,7 @@ perf report -i "$dir/perf.data" --stdio --no-children --sort dso 2>/dev/null | g
 for n in default 0; do
   echo "== LP_NUM_THREADS=$n: small memory-bound kernels"
   threads $n build/benchmarks/ptn-bench-kernels \
-    --benchmark_filter='BM_reduce_sum|BM_iou|BM_projection_loss|BM_volume_loss|BM_bias_grad|BM_fill|BM_activation_backward/1' 2>&1 | medians
+    --benchmark_filter='BM_reduce_sum|BM_iou|BM_projection_loss|BM_volume_loss|BM_bias_grad|BM_fill|BM_activation_backward/1' 2>&1 | round_medians
 done
 for n in default 0; do
   echo "== LP_NUM_THREADS=$n: steps"

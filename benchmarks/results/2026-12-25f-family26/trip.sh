@@ -12,16 +12,16 @@ source benchmarks/round-lib.sh
 round_header
 for round in 1 2; do
   for which in before after; do
-    bin=$before; [ $which = after ] && bin=build
+    bin=$(round_bin $which)
     echo "== round $round, $which"
     $bin/benchmarks/ptn-bench-kernels --benchmark_filter='BM_(conv2d|conv_transpose3d|linear)/(forward|backward)' 2>&1 |
-      grep -E '^device:|_median' | sed 's|/repeats:[0-9]*/manual_time||'
+      round_medians
     $bin/benchmarks/ptn-bench-step --steps 3 --encoder both | grep -E 'step '
     $bin/benchmarks/ptn-bench-step --f-dim 16 --steps 10 --encoder both | grep -E 'step '
   done
 done
 for which in before after; do
-  bin=$before; [ $which = after ] && bin=build
+  bin=$(round_bin $which)
   echo "== $which: jit_hot.sh, deconv2's backward-data GEMM"
   round_jit 22 'BM_conv_transpose3d/backward_data/1/' "$bin"
 done
